@@ -1,0 +1,180 @@
+"""From a topology to a solved, vectorised model (thesis chapter 4).
+
+1. one linear graph per domain and its interconnection equations (:mod:`ashev.graph`);
+2. a fixed across value on nodes that have one (a bus at its nominal voltage);
+3. the components' terminal equations and explicit output definitions;
+4. driver selection and symbolic solution (:mod:`ashev.structure`), once per combination of
+   the components' discrete modes;
+5. one numpy function per mode combination (:mod:`ashev.model`).
+
+The symbolic work depends only on the structure (which equations there are), so it is cached:
+re-scaling a component or changing a runtime parameter reuses it.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+from typing import Sequence
+
+import sympy
+
+from .component import Component, symbol_name
+from .graph import DomainGraph
+from .model import Model, ModeSolution
+from .structure import Equation, Jacobian, SolveError, choose_drivers, solve_blocks
+from .topology import Topology
+
+
+@dataclass
+class SystemEquations:
+    """Everything structural about a topology in one mode combination."""
+
+    equations: list[Equation]
+    variables: list[sympy.Symbol]
+    exogenous: list[sympy.Symbol]
+    required: list[sympy.Symbol]
+    candidates: list[sympy.Symbol]
+    parameters: list[sympy.Symbol]
+    output_functions: dict[str, tuple[Component, str]]  # function name -> (component, output)
+
+
+def _port_symbols(topology: Topology):
+    through, across = {}, {}
+    for component in topology.instances.values():
+        for port in component.ports:
+            t, a = component.port_variables(port.name)
+            through[component.dotted(port.name)] = component.var(t)
+            across[component.dotted(port.name)] = component.var(a)
+    return through, across
+
+
+def node_parameter(node) -> str:
+    """Dotted name of a node's fixed across value (``bus.voltage``)."""
+    from .domains import DOMAINS
+
+    return f"{node.name}.{DOMAINS[node.domain].across}"
+
+
+def interconnection(topology: Topology) -> tuple[dict[str, DomainGraph], list[Equation], dict[str, float]]:
+    """Graphs, interconnection and fixed-node equations, and the node parameters' values."""
+    through, across = _port_symbols(topology)
+    graphs, equations, values = {}, [], {}
+    for domain, nodes in topology.nodes.items():
+        graph = DomainGraph.from_nodes(domain, nodes)
+        graphs[domain] = graph
+        cutsets, circuits = graph.interconnection_equations(through, across)
+        equations += [Equation(e, f"cutset {domain}") for e in cutsets]
+        equations += [Equation(e, f"circuit {domain}") for e in circuits]
+        for node in nodes:
+            if node.across_value is not None:
+                name = node_parameter(node)
+                symbol = sympy.Symbol(symbol_name(name))
+                equations.append(Equation(across[node.ports[0].dotted] - symbol, f"node {node.name}"))
+                values[name] = node.across_value
+    return graphs, equations, values
+
+
+def _ranked_candidates(components: Sequence[Component]) -> tuple[list[sympy.Symbol], list[sympy.Symbol]]:
+    required, ranked = [], []
+    for order, component in enumerate(components):
+        for index, control in enumerate(component.controls()):
+            symbol = component.var(control.variable)
+            if control.required:
+                required.append(symbol)
+            else:
+                ranked.append(((control.priority, order, index), symbol))
+    ranked.sort(key=lambda item: item[0])
+    return required, [symbol for _, symbol in ranked]
+
+
+def system_equations(topology: Topology, base: list[Equation], modes: dict[str, str]) -> SystemEquations:
+    components = list(topology.instances.values())
+    equations = list(base)
+    variables: list[sympy.Symbol] = []
+    exogenous: list[sympy.Symbol] = []
+    functions: dict[str, tuple[Component, str]] = {}
+    for component in components:
+        mode = modes.get(component.name)
+        variables += [component.var(local) for local in component.local_variables()]
+        exogenous += [component.var(local) for local in component.exogenous()]
+        for expr in component.equations(mode):
+            equations.append(Equation(sympy.sympify(expr), f"{component.name} terminal"))
+        for output in component.outputs():
+            out = component.var(output.name)
+            fname = symbol_name(component.dotted(output.name))
+            call = sympy.Function(fname)(*[component.var(i) for i in output.inputs])
+            equations.append(Equation(out - call, f"{component.name} output", output=out))
+            functions[fname] = (component, output.name)
+    variable_set = set(variables)
+    for eq in equations:
+        eq.variables = frozenset(eq.expr.free_symbols & variable_set)
+    parameters = sorted(
+        set().union(*(eq.expr.free_symbols for eq in equations)) - variable_set, key=str
+    )
+    required, candidates = _ranked_candidates(components)
+    return SystemEquations(equations, variables, exogenous, required, candidates, parameters, functions)
+
+
+_STRUCTURE_CACHE: dict[tuple, ModeSolution] = {}
+
+
+def _structure_key(system: SystemEquations) -> tuple:
+    return (
+        tuple(sorted(eq.text() for eq in system.equations)),
+        tuple(map(str, system.variables)),
+        tuple(map(str, system.exogenous)),
+        tuple(map(str, system.required)),
+        tuple(map(str, system.candidates)),
+    )
+
+
+def solve_system(system: SystemEquations) -> ModeSolution:
+    """Choose drivers and solve symbolically (cached by structure)."""
+    key = _structure_key(system)
+    cached = _STRUCTURE_CACHE.get(key)
+    if cached is not None:
+        return cached
+    jacobian = Jacobian(system.equations, [*system.variables, *system.parameters])
+    fixed = [*system.exogenous, *system.required]
+    choice = choose_drivers(system.equations, system.variables, fixed, system.candidates, jacobian)
+    if choice is None:
+        result = ModeSolution.unsolvable(system)
+    else:
+        try:
+            solution = solve_blocks(system.equations, choice.blocks)
+        except SolveError:
+            result = ModeSolution.unsolvable(system)
+        else:
+            result = ModeSolution.solved(system, choice.drivers, solution, choice.tried)
+    if len(_STRUCTURE_CACHE) > 4096:
+        _STRUCTURE_CACHE.clear()
+    _STRUCTURE_CACHE[key] = result
+    return result
+
+
+def assemble(topology: Topology) -> Model:
+    """Generate, solve and vectorise the system equations of a topology.
+
+    Returns a :class:`~ashev.model.Model`; a topology with no valid driver set gets the
+    status ``"no_solution"`` rather than an exception.
+
+    Examples
+    --------
+    >>> from ashev import load_topology
+    >>> model = assemble(load_topology("powersplit"))
+    >>> model.status, len(model.drivers)
+    ('ok', 5)
+    """
+    graphs, base, node_values = interconnection(topology)
+    moded = [c for c in topology.instances.values() if c.modes]
+    parameter_values = dict(node_values)
+    for component in topology.instances.values():
+        parameter_values.update(component.runtime_values())
+    solutions: dict[tuple[str, ...], ModeSolution] = {}
+    for combo in itertools.product(*(c.modes for c in moded)):
+        modes = {c.name: mode for c, mode in zip(moded, combo)}
+        solutions[combo] = solve_system(system_equations(topology, base, modes))
+    mode_controls = [c.dotted("mode") for c in moded]
+    return Model(topology, graphs, solutions, mode_controls, parameter_values)
+

@@ -1,0 +1,97 @@
+"""The component catalogue: named, parameterised components from YAML files.
+
+Each ``*.yaml`` file in a catalogue directory is one entry::
+
+    name: planetary_78_30          # optional; defaults to the file stem
+    type: planetary_gear_set       # a registered component type
+    description: ...
+    parameters: {ring_teeth: 78, sun_teeth: 30, mass_kg: 40.0}
+    sources: [...]                 # where the numbers come from and how they were scaled
+
+Directories come from the ``ashev_catalogue_dirs`` hook, plus any given by the user.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterable
+
+from pydantic import BaseModel, ConfigDict, ValidationError
+
+from .errors import InputError
+from .plugins import Registry
+from .yamlio import read_yaml, validation_error
+
+
+class _EntryFile(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    name: str | None = None
+    type: str
+    description: str = ""
+    parameters: dict[str, Any] = {}
+    sources: list[Any] = []
+    notes: str = ""
+
+
+@dataclass(frozen=True)
+class CatalogueEntry:
+    name: str
+    type: str
+    parameters: dict[str, Any]
+    description: str
+    sources: list[Any]
+    path: Path
+    notes: str = ""
+
+
+@dataclass
+class Catalogue:
+    entries: dict[str, CatalogueEntry] = field(default_factory=dict)
+
+    @classmethod
+    def from_dirs(cls, dirs: Iterable[Path]) -> "Catalogue":
+        catalogue = cls()
+        for directory in dirs:
+            for path in sorted(Path(directory).glob("*.yaml")):
+                catalogue.add(load_entry(path))
+        return catalogue
+
+    def add(self, entry: CatalogueEntry) -> None:
+        if entry.name in self.entries:
+            other = self.entries[entry.name].path
+            raise InputError(f"catalogue entry {entry.name!r} is also defined in {other}", file=entry.path, field="name")
+        self.entries[entry.name] = entry
+
+    def __getitem__(self, name: str) -> CatalogueEntry:
+        return self.entries[name]
+
+    def __contains__(self, name: object) -> bool:
+        return name in self.entries
+
+    def names(self) -> list[str]:
+        return sorted(self.entries)
+
+
+def load_entry(path: Path) -> CatalogueEntry:
+    data = read_yaml(path)
+    if not isinstance(data, dict):
+        raise InputError("a catalogue entry must be a mapping", file=path)
+    try:
+        parsed = _EntryFile.model_validate(data)
+    except ValidationError as exc:
+        raise validation_error(exc, file=path) from None
+    return CatalogueEntry(
+        name=parsed.name or path.stem,
+        type=parsed.type,
+        parameters=dict(parsed.parameters),
+        description=parsed.description,
+        sources=list(parsed.sources),
+        path=path,
+        notes=parsed.notes,
+    )
+
+
+def load_catalogue(registry: Registry, extra_dirs: Iterable[Path] = ()) -> Catalogue:
+    return Catalogue.from_dirs([*registry.catalogue_dirs, *map(Path, extra_dirs)])

@@ -1,0 +1,314 @@
+"""The component contract: what a plugin declares so the core can build a model from it.
+
+A component type is a subclass of :class:`Component`. It declares, as data, its ports, its
+parameters (a pydantic model), its terminal equations (sympy), its control candidates, its
+exogenous inputs, its explicit nonlinear outputs, its limits, its states, its costs, its mass and
+how scaling changes it. It never solves anything: the core does (see ``docs/plugins.md``).
+
+Variables are named ``instance.port.quantity`` for port variables (``gen.shaft.torque``) and
+``instance.name`` for a component's own variables and outputs (``gb.ratio``, ``ice.fuel_rate``).
+Inside sympy expressions the dots are written ``__`` so that ``sympy.sympify`` parses them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Any, Callable, ClassVar, Mapping, Sequence
+
+import numpy as np
+import sympy
+from pydantic import BaseModel, ConfigDict
+
+from .domains import DOMAINS, Domain
+
+ArrayFunction = Callable[..., np.ndarray]
+
+
+def symbol_name(dotted: str) -> str:
+    """``gen.shaft.torque`` -> ``gen__shaft__torque`` (the form used inside expressions)."""
+    return dotted.replace(".", "__")
+
+
+def dotted_name(symbol: str | sympy.Symbol) -> str:
+    """Inverse of :func:`symbol_name`."""
+    return str(symbol).replace("__", ".")
+
+
+def exact(value: Any) -> sympy.Expr:
+    """A sympy number equal to what the user wrote: ints and decimals become exact rationals."""
+    if isinstance(value, bool):
+        raise TypeError("a boolean is not a number")
+    if isinstance(value, int):
+        return sympy.Integer(value)
+    if isinstance(value, float):
+        # repr gives the shortest decimal that round-trips, i.e. what was written in the file.
+        return sympy.Rational(str(Fraction(repr(value))))
+    return sympy.sympify(value)
+
+
+@dataclass(frozen=True)
+class Port:
+    """A connection point of a component: one edge between a node of ``domain`` and ground.
+
+    Its through and across variables are the domain's (torque and speed, current and voltage);
+    their product is the power the component delivers to the node.
+
+    ``nominal_across`` names a parameter of the component that gives a default fixed across
+    value for the node the port is on (a storage's nominal voltage for its bus); the topology can
+    override it on the node.
+    """
+
+    name: str
+    domain: str
+    description: str = ""
+    nominal_across: str | None = None
+
+    def __post_init__(self) -> None:
+        if self.domain not in DOMAINS:
+            raise ValueError(f"port {self.name!r}: unknown domain {self.domain!r}")
+
+    @property
+    def domain_info(self) -> Domain:
+        return DOMAINS[self.domain]
+
+
+@dataclass(frozen=True)
+class Output:
+    """An explicit nonlinear output: ``name = function(*inputs)``, computed after its inputs.
+
+    ``inputs`` are local variable names (``"shaft.torque"``); ``function`` takes numpy arrays
+    and broadcasts. Outputs are how numeric maps (fuel rate, electrical power) enter the model
+    without sympy having to know them.
+    """
+
+    name: str
+    inputs: tuple[str, ...]
+    function: ArrayFunction
+    unit: str
+    description: str = ""
+
+
+@dataclass(frozen=True)
+class ControlContext:
+    """What a control's value map may depend on, for the steps being evaluated.
+
+    ``node_through[port]`` is the sum of the exogenous through variables of the other ports on
+    the node of ``port`` (for example the torque the drive cycle pushes into a shaft), and
+    ``node_across[port]`` that node's across variable when it is exogenous; both are arrays over
+    steps, or absent when nothing exogenous is on that node.
+    """
+
+    node_through: Mapping[str, np.ndarray] = field(default_factory=dict)
+    node_across: Mapping[str, np.ndarray] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Control:
+    """A variable the component offers as a driver (an input chosen by the optimiser).
+
+    Drivers are picked from the candidates of all components, most preferred first: lower
+    ``priority`` first, ties broken by the order of the instances in the topology. A
+    ``required`` control is a driver whenever its component is present (a brake, a gear).
+
+    The control grid is a normalised variable ``u`` in [0, 1] with ``points`` values (or the
+    index into ``choices`` for a discrete control). ``to_value(u, context)`` turns it into the
+    physical value; by default ``lower + u * (upper - lower)``, or ``choices[u]``.
+    """
+
+    variable: str
+    priority: int = 100
+    required: bool = False
+    lower: float = 0.0
+    upper: float = 1.0
+    points: int = 11
+    choices: tuple[float, ...] | None = None
+    value_map: Callable[[np.ndarray, ControlContext], np.ndarray] | None = None
+    description: str = ""
+
+    @property
+    def discrete(self) -> bool:
+        return self.choices is not None
+
+    def grid(self, points: int | None = None) -> np.ndarray:
+        """The normalised grid: indices for a discrete control, else ``points`` values in [0, 1]."""
+        if self.choices is not None:
+            return np.arange(len(self.choices))
+        n = self.points if points is None else points
+        return np.linspace(0.0, 1.0, n) if n > 1 else np.zeros(1)
+
+    def to_value(self, u: np.ndarray, context: ControlContext | None = None) -> np.ndarray:
+        context = context or ControlContext()
+        if self.value_map is not None:
+            return self.value_map(np.asarray(u), context)
+        if self.choices is not None:
+            return np.asarray(self.choices, dtype=float)[np.asarray(u, dtype=int)]
+        return self.lower + np.asarray(u, dtype=float) * (self.upper - self.lower)
+
+
+@dataclass(frozen=True)
+class Limit:
+    """An operating limit: feasible where ``margin(*inputs) >= 0``."""
+
+    name: str
+    inputs: tuple[str, ...]
+    margin: ArrayFunction
+    description: str = ""
+
+
+@dataclass(frozen=True)
+class State:
+    """A dynamic state the component owns (state of charge, a gear when shifts are limited).
+
+    ``transition(state, dt_s, *inputs)`` gives the next state. ``lower``/``upper`` bound it;
+    ``initial`` and ``target`` are the defaults of a charge-sustaining problem (``target`` is
+    ``None`` for a free final state).
+    """
+
+    name: str
+    unit: str
+    lower: float
+    upper: float
+    initial: float
+    target: float | None
+    inputs: tuple[str, ...]
+    transition: Callable[..., np.ndarray]
+    description: str = ""
+
+
+@dataclass(frozen=True)
+class Cost:
+    """A stage cost: the time integral of the output ``rate`` (per second), in ``unit``."""
+
+    name: str
+    unit: str
+    rate: str
+    description: str = ""
+
+
+class ComponentParameters(BaseModel):
+    """Base of every component's parameter model; units live in field names."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Component:
+    """Base class of component types; one object per instance in a topology.
+
+    Subclasses set the class attributes and override the methods they need. Everything is
+    declared in local names (``"shaft.torque"``, ``"ratio"``); :meth:`var` gives the sympy
+    symbol of the instance's variable.
+
+    Class attributes
+    ----------------
+    type_name
+        The name catalogue entries use in their ``type:`` field.
+    Parameters
+        A :class:`ComponentParameters` subclass.
+    ports
+        The component's ports.
+    variables
+        Names of the component's own variables besides its port variables (``"ratio"``).
+    modes
+        Names of discrete modes; empty for a component with one set of equations. When there
+        are modes, ``<instance>.mode`` is a control taking the mode's index.
+    runtime_parameters
+        Parameters kept symbolic in the equations (so changing them does not redo the symbolic
+        work); ``"scale"`` is always allowed.
+    """
+
+    type_name: ClassVar[str]
+    Parameters: ClassVar[type[ComponentParameters]] = ComponentParameters
+    ports: ClassVar[tuple[Port, ...]] = ()
+    variables: ClassVar[tuple[str, ...]] = ()
+    modes: ClassVar[tuple[str, ...]] = ()
+    runtime_parameters: ClassVar[tuple[str, ...]] = ()
+    description: ClassVar[str] = ""
+
+    def __init__(self, name: str, parameters: ComponentParameters, scale: float = 1.0):
+        self.name = name
+        self.parameters = parameters
+        self.scale = float(scale)
+
+    # -- naming ---------------------------------------------------------------------------
+    def dotted(self, local: str) -> str:
+        """``"shaft.torque"`` -> ``"ice.shaft.torque"``."""
+        return f"{self.name}.{local}"
+
+    def var(self, local: str) -> sympy.Symbol:
+        """The sympy symbol of one of this instance's variables."""
+        return sympy.Symbol(symbol_name(self.dotted(local)))
+
+    def port_variables(self, port: str) -> tuple[str, str]:
+        """Local names of a port's through and across variables."""
+        domain = self.port(port).domain_info
+        return f"{port}.{domain.through}", f"{port}.{domain.across}"
+
+    def port(self, name: str) -> Port:
+        for port in self.ports:
+            if port.name == name:
+                return port
+        raise KeyError(name)
+
+    def param(self, name: str) -> sympy.Expr:
+        """A parameter inside equations: a symbol if it is a runtime parameter, else exact."""
+        if name == "scale" or name in self.runtime_parameters:
+            return sympy.Symbol(symbol_name(self.dotted(name)))
+        return exact(getattr(self.parameters, name))
+
+    def runtime_values(self) -> dict[str, float]:
+        """Current values of the runtime parameters, by dotted name."""
+        values = {self.dotted("scale"): self.scale}
+        for name in self.runtime_parameters:
+            values[self.dotted(name)] = float(getattr(self.parameters, name))
+        return values
+
+    def local_variables(self) -> list[str]:
+        """Every local variable name: ports' through and across, own variables, outputs."""
+        names: list[str] = []
+        for port in self.ports:
+            names.extend(self.port_variables(port.name))
+        names.extend(self.variables)
+        names.extend(output.name for output in self.outputs())
+        return names
+
+    # -- declarations plugins override ----------------------------------------------------
+    def equations(self, mode: str | None = None) -> Sequence[sympy.Expr]:
+        """Terminal equations (each expression equal to zero), for ``mode`` if there are modes."""
+        return ()
+
+    def outputs(self) -> Sequence[Output]:
+        return ()
+
+    def controls(self) -> Sequence[Control]:
+        return ()
+
+    def exogenous(self) -> tuple[str, ...]:
+        """Local names of the variables the drive cycle supplies."""
+        return ()
+
+    def compute_exogenous(self, cycle: Any, total_mass_kg: float) -> dict[str, np.ndarray]:
+        """Values of :meth:`exogenous` variables per step, from the cycle and the vehicle mass."""
+        if self.exogenous():
+            raise NotImplementedError(f"{type(self).__name__} declares exogenous inputs")
+        return {}
+
+    def limits(self) -> Sequence[Limit]:
+        return ()
+
+    def states(self) -> Sequence[State]:
+        return ()
+
+    def costs(self) -> Sequence[Cost]:
+        return ()
+
+    def mass_kg(self) -> float:
+        """Mass of this instance at its scale (the scaling law of its mass)."""
+        return 0.0
+
+    def plots(self) -> Sequence[Any]:
+        """Component-specific plots (used by later layers); none by default."""
+        return ()
+
+    def __repr__(self) -> str:
+        return f"<{type(self).__name__} {self.name!r} scale={self.scale:g}>"

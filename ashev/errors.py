@@ -1,0 +1,55 @@
+"""Errors that reach users.
+
+`InputError` is raised for anything wrong with what a user wrote (a topology, a catalogue
+entry, a cycle file, a genome). It names the file and the field so the command line can print
+one clear line and exit with status 2, without a traceback.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+
+class AshevError(Exception):
+    """Base class of every error ashev raises on purpose."""
+
+
+class InputError(AshevError):
+    """Something a user wrote is wrong.
+
+    Parameters
+    ----------
+    message
+        What is wrong, in words a user understands.
+    file
+        The file that holds the mistake, if there is one.
+    field
+        Dotted path of the offending field inside that file (``instances.ice.component``).
+    """
+
+    def __init__(self, message: str, *, file: str | Path | None = None, field: str | None = None):
+        self.message = message
+        self.file = str(file) if file is not None else None
+        self.field = field
+        super().__init__(str(self))
+
+    def __str__(self) -> str:
+        where = []
+        if self.file:
+            where.append(self.file)
+        if self.field:
+            where.append(f"field '{self.field}'")
+        prefix = ": ".join(where)
+        return f"{prefix}: {self.message}" if prefix else self.message
+
+    def located(self, *, file: str | Path | None = None, field: str | None = None) -> "InputError":
+        """The same error with a file and/or field filled in where they were missing."""
+        return InputError(
+            self.message,
+            file=self.file or (str(file) if file is not None else None),
+            field=self.field or field,
+        )
+
+
+class PluginError(AshevError):
+    """A plugin is broken: a duplicate component type, a malformed declaration."""

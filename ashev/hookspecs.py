@@ -1,0 +1,52 @@
+"""Hook specifications: everything a plugin can provide to ashev.
+
+A plugin is a module (or object) with functions decorated by ``ashev.hookimpl`` whose names
+match the specifications below. Plugins are found through the ``ashev`` entry-point group;
+the standard components are registered exactly that way.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING, Sequence
+
+import pluggy
+
+if TYPE_CHECKING:
+    from .component import Component
+
+hookspec = pluggy.HookspecMarker("ashev")
+
+
+@hookspec
+def ashev_component_types() -> Sequence[type["Component"]]:
+    """Component types this plugin provides.
+
+    Receives nothing. Returns a sequence of :class:`ashev.Component` subclasses; results of all
+    plugins are collected, and two types with the same ``type_name`` are an error.
+    """
+
+
+@hookspec
+def ashev_catalogue_dirs() -> Sequence[Path]:
+    """Directories of catalogue entries (one YAML file per named component).
+
+    Receives nothing. Returns a sequence of directories; results of all plugins are collected.
+    An entry name defined twice is an error naming both files.
+    """
+
+
+@hookspec
+def ashev_cycle_dirs() -> Sequence[Path]:
+    """Directories of drive cycles (CSV traces and YAML compositions), named by file stem.
+
+    Receives nothing. Returns a sequence of directories; results of all plugins are collected.
+    """
+
+
+@hookspec
+def ashev_topology_dirs() -> Sequence[Path]:
+    """Directories of example topologies, so ``ashev equations NAME`` finds ``NAME.yaml``.
+
+    Receives nothing. Returns a sequence of directories; results of all plugins are collected.
+    """

@@ -1,0 +1,201 @@
+"""The assembled model: drivers, the symbolic solution and one vectorised numpy function."""
+
+from __future__ import annotations
+
+import types
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, Mapping
+
+import numpy as np
+import sympy
+
+from .component import Component, Control, dotted_name
+
+if TYPE_CHECKING:
+    from .assembly import SystemEquations
+    from .graph import DomainGraph
+    from .topology import Topology
+
+OK = "ok"
+NO_SOLUTION = "no_solution"
+
+
+@dataclass
+class ModeSolution:
+    """The solved system of one combination of discrete modes (structure only, no values)."""
+
+    status: str
+    system: "SystemEquations"
+    drivers: list[sympy.Symbol] = field(default_factory=list)
+    solution: dict[sympy.Symbol, sympy.Expr] = field(default_factory=dict)
+    tried: int = 0
+    _function: Any = None
+
+    @classmethod
+    def unsolvable(cls, system: "SystemEquations") -> "ModeSolution":
+        return cls(NO_SOLUTION, system)
+
+    @classmethod
+    def solved(cls, system, drivers, solution, tried) -> "ModeSolution":
+        result = cls(OK, system, list(drivers), dict(solution), tried)
+        result._function = result._lambdify()
+        return result
+
+    @property
+    def parameters(self) -> list[sympy.Symbol]:
+        return self.system.parameters
+
+    @property
+    def unknowns(self) -> list[sympy.Symbol]:
+        return [v for v in self.system.variables if v not in set(self.drivers)]
+
+    def _lambdify(self):
+        placeholders = {name: _unbound(name) for name in self.system.output_functions}
+        return sympy.lambdify(
+            [*self.drivers, *self.parameters],
+            [self.solution[v] for v in self.unknowns],
+            modules=[placeholders, "numpy"],
+            cse=True,
+        )
+
+    def bind(self, components: Mapping[str, Component]):
+        """The numpy function with the output maps of these component objects."""
+        namespace = dict(self._function.__globals__)
+        for fname, (component, output_name) in self.system.output_functions.items():
+            live = components[component.name]
+            namespace[fname] = next(o.function for o in live.outputs() if o.name == output_name)
+        return types.FunctionType(self._function.__code__, namespace, self._function.__name__)
+
+
+def _unbound(name: str):
+    def missing(*args):
+        raise RuntimeError(f"output map {name} is not bound to a component")
+
+    return missing
+
+
+class Model:
+    """A topology's system equations, solved for its drivers.
+
+    Attributes
+    ----------
+    status
+        ``"ok"`` or ``"no_solution"`` (no valid driver set in any mode combination).
+    drivers
+        Dotted names of the inputs: exogenous variables, then controls (and mode selectors).
+    exogenous, controls
+        The drivers split into what the cycle supplies and what the optimiser chooses.
+    variables
+        Every variable of the model, by dotted name.
+    parameters
+        Runtime parameter values (node voltages, scale factors), by dotted name.
+    """
+
+    def __init__(self, topology: "Topology", graphs: dict[str, "DomainGraph"], solutions, mode_controls, parameters):
+        self.topology = topology
+        self.graphs = graphs
+        self.solutions: dict[tuple[str, ...], ModeSolution] = solutions
+        self.mode_controls: list[str] = list(mode_controls)
+        self.parameters: dict[str, float] = dict(parameters)
+        solved = [s for s in solutions.values() if s.status == OK]
+        self.status = OK if solved else NO_SOLUTION
+        first = next(iter(solutions.values()))
+        self.variables: tuple[str, ...] = tuple(dotted_name(v) for v in first.system.variables)
+        self.exogenous: tuple[str, ...] = tuple(dotted_name(v) for v in first.system.exogenous)
+        controls: list[str] = []
+        for solution in solved:
+            for driver in map(dotted_name, solution.drivers):
+                if driver not in self.exogenous and driver not in controls:
+                    controls.append(driver)
+        self.controls: tuple[str, ...] = (*controls, *self.mode_controls)
+        self.drivers: tuple[str, ...] = (*self.exogenous, *self.controls)
+        self._bound = {
+            combo: s.bind(topology.instances) for combo, s in solutions.items() if s.status == OK
+        }
+
+    # -- introspection ------------------------------------------------------------------
+    @property
+    def single(self) -> ModeSolution:
+        """The solution when the model has no discrete modes."""
+        if len(self.solutions) != 1:
+            raise ValueError("the model has several mode combinations; see .solutions")
+        return next(iter(self.solutions.values()))
+
+    def solution_strings(self, combo: tuple[str, ...] | None = None) -> dict[str, str]:
+        """Variable name -> sympy-parsable expression in the drivers."""
+        solution = self.single if combo is None else self.solutions[combo]
+        return {dotted_name(v): sympy.sstr(solution.solution[v]) for v in solution.unknowns}
+
+    def control_specs(self) -> dict[str, Control]:
+        """The :class:`Control` declaration behind each control driver."""
+        specs: dict[str, Control] = {}
+        for component in self.topology.instances.values():
+            for control in component.controls():
+                name = component.dotted(control.variable)
+                if name in self.controls:
+                    specs[name] = control
+            if component.modes:
+                specs[component.dotted("mode")] = Control(
+                    "mode", required=True, choices=tuple(float(i) for i in range(len(component.modes)))
+                )
+        return specs
+
+    # -- numbers ------------------------------------------------------------------------
+    def evaluate(
+        self, values: Mapping[str, Any], parameters: Mapping[str, float] | None = None
+    ) -> dict[str, np.ndarray]:
+        """Every variable, from driver values (arrays broadcast against each other).
+
+        Missing drivers raise ``KeyError``; in a mode combination without a solution the
+        solved variables are NaN.
+
+        Examples
+        --------
+        >>> from ashev import load_topology, assemble
+        >>> model = assemble(load_topology("powersplit"))
+        >>> out = model.evaluate({d: 1.0 for d in model.drivers})
+        >>> float(out["gen.shaft.torque"])  # -5/18 of the engine torque
+        -0.2777777777777778
+        """
+        if self.status != OK:
+            raise ValueError(f"model of {self.topology.name!r} has status {self.status}")
+        missing = [d for d in self.drivers if d not in values]
+        if missing:
+            raise KeyError(f"missing driver values: {', '.join(missing)}")
+        params = {**self.parameters, **(parameters or {})}
+        arrays = {d: np.asarray(values[d], dtype=float) for d in self.drivers}
+        shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
+        if not self.mode_controls:
+            return self._evaluate_combo((), arrays, params, shape)
+        index = {m: np.broadcast_to(arrays[m], shape).astype(int) for m in self.mode_controls}
+        result = {name: np.full(shape, np.nan) for name in self.variables}
+        moded = [c for c in self.topology.instances.values() if c.modes]
+        for combo, solution in self.solutions.items():
+            mask = np.ones(shape, dtype=bool)
+            for component, mode_name, control in zip(moded, combo, self.mode_controls):
+                mask &= index[control] == component.modes.index(mode_name)
+            if not mask.any() or solution.status != OK:
+                continue
+            part = self._evaluate_combo(combo, arrays, params, shape)
+            for name, value in part.items():
+                if name in result:
+                    result[name][mask] = value[mask]
+        for m in self.mode_controls:
+            result[m] = np.broadcast_to(arrays[m], shape).copy()
+        return result
+
+    def _evaluate_combo(self, combo, arrays, params, shape) -> dict[str, np.ndarray]:
+        solution = self.solutions[combo]
+        args = [arrays[dotted_name(d)] for d in solution.drivers]
+        args += [params[dotted_name(p)] for p in solution.parameters]
+        values = self._bound[combo](*args)
+        result = {dotted_name(d): np.broadcast_to(arrays[dotted_name(d)], shape) for d in solution.drivers}
+        for var, value in zip(solution.unknowns, values):
+            result[dotted_name(var)] = np.broadcast_to(np.asarray(value, dtype=float), shape)
+        # Drivers of other modes that this mode does not use are passed through unchanged.
+        for name, array in arrays.items():
+            result.setdefault(name, np.broadcast_to(array, shape))
+        return result
+
+    def __repr__(self) -> str:
+        return f"<Model {self.topology.name!r} {self.status} drivers={list(self.drivers)}>"

@@ -1,0 +1,299 @@
+"""Topologies: component instances and, per domain, the nodes that join their ports.
+
+A topology file::
+
+    name: powersplit
+    instances:
+      ice: {component: engine_57kw, scale: 1.0}
+      psd: {component: planetary_78_30}
+      ...
+    nodes:
+      rotational:
+        - [fd.shaft, brake.disc, em.shaft, psd.ring]
+        - [ice.shaft, psd.carrier]
+      electrical:
+        - {name: bus, ports: [em.terminal, gen.terminal, bat.terminal], voltage_v: 201.6}
+
+A node is a list of ports or a mapping with ``ports`` and optionally ``name`` and the domain's
+fixed across value (``voltage_v`` for an electrical bus; by default the nominal value that a
+component on the node declares). Every port of every instance is on exactly one node.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from .catalogue import Catalogue, load_catalogue
+from .component import Component
+from .domains import DOMAINS
+from .errors import InputError
+from .plugins import Registry, default_registry
+from .yamlio import read_yaml, validation_error
+
+NAME_PATTERN = re.compile(r"^[a-z][a-z0-9]*(_[a-z0-9]+)*$")
+
+
+class InstanceSpec(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    component: str
+    scale: float = Field(1.0, gt=0)
+    overrides: dict[str, Any] = {}
+
+
+class TopologySpec(BaseModel):
+    """The file's structure, before names are resolved."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    name: str | None = None
+    description: str = ""
+    instances: dict[str, InstanceSpec]
+    nodes: dict[str, list[Any]]
+    controls: dict[str, Any] = {}
+    cycle: Any = None
+    dp: dict[str, Any] = {}
+
+
+@dataclass(frozen=True)
+class PortRef:
+    instance: str
+    port: str
+
+    @property
+    def dotted(self) -> str:
+        return f"{self.instance}.{self.port}"
+
+
+@dataclass
+class Node:
+    name: str
+    domain: str
+    ports: list[PortRef]
+    across_value: float | None = None  # fixed across value (a bus voltage), if any
+
+
+@dataclass
+class Topology:
+    """A resolved topology: component objects bound to their catalogue entries, and nodes."""
+
+    name: str
+    instances: dict[str, Component]
+    nodes: dict[str, list[Node]]
+    source: str | None = None
+    description: str = ""
+    spec: TopologySpec | None = None
+    catalogue_names: dict[str, str] = field(default_factory=dict)
+
+    def node_of(self, port: PortRef) -> Node:
+        for nodes in self.nodes.values():
+            for node in nodes:
+                if port in node.ports:
+                    return node
+        raise KeyError(port.dotted)
+
+    def total_mass_kg(self) -> float:
+        return sum(component.mass_kg() for component in self.instances.values())
+
+
+def load_topology(
+    path: str | Path,
+    *,
+    registry: Registry | None = None,
+    catalogue: Catalogue | None = None,
+) -> Topology:
+    """Read and resolve a topology YAML file.
+
+    A bare name (``powersplit``) is looked up in the plugins' topology directories.
+
+    Examples
+    --------
+    >>> topo = load_topology("powersplit")
+    >>> sorted(topo.instances)[:3]
+    ['bat', 'brake', 'em']
+    """
+    registry = registry or default_registry()
+    path = resolve_topology_path(path, registry)
+    data = read_yaml(path)
+    return topology_from_dict(data, source=path, registry=registry, catalogue=catalogue)
+
+
+def resolve_topology_path(path: str | Path, registry: Registry) -> Path:
+    candidate = Path(path)
+    if candidate.exists() or candidate.suffix or "/" in str(path):
+        return candidate
+    for directory in registry.topology_dirs:
+        found = Path(directory) / f"{path}.yaml"
+        if found.exists():
+            return found
+    return candidate
+
+
+def topology_from_dict(
+    data: Any,
+    *,
+    source: str | Path | None = None,
+    registry: Registry | None = None,
+    catalogue: Catalogue | None = None,
+) -> Topology:
+    """Resolve a topology given as a mapping (what a YAML file holds)."""
+    registry = registry or default_registry()
+    catalogue = catalogue or load_catalogue(registry)
+    file = str(source) if source is not None else None
+    if not isinstance(data, Mapping):
+        raise InputError("a topology must be a mapping with 'instances' and 'nodes'", file=file)
+    try:
+        spec = TopologySpec.model_validate(data)
+    except ValidationError as exc:
+        raise validation_error(exc, file=file) from None
+
+    instances: dict[str, Component] = {}
+    catalogue_names: dict[str, str] = {}
+    for name, inst in spec.instances.items():
+        instances[name] = _instantiate(name, inst, catalogue, registry, file)
+        catalogue_names[name] = inst.component
+
+    nodes = _resolve_nodes(spec, instances, file)
+    default_name = Path(file).stem if file else "topology"
+    return Topology(
+        name=spec.name or default_name,
+        instances=instances,
+        nodes=nodes,
+        source=file,
+        description=spec.description,
+        spec=spec,
+        catalogue_names=catalogue_names,
+    )
+
+
+def _instantiate(name: str, inst: InstanceSpec, catalogue: Catalogue, registry: Registry, file: str | None) -> Component:
+    where = f"instances.{name}"
+    if not NAME_PATTERN.match(name):
+        raise InputError(
+            "instance names are lower-case words joined by single underscores (e.g. 'ice', 'em2')",
+            file=file, field=where,
+        )
+    if inst.component not in catalogue:
+        raise InputError(f"unknown catalogue entry {inst.component!r}", file=file, field=f"{where}.component")
+    entry = catalogue[inst.component]
+    if entry.type not in registry.component_types:
+        known = ", ".join(sorted(registry.component_types)) or "none"
+        raise InputError(
+            f"unknown component type {entry.type!r} (registered types: {known})", file=entry.path, field="type"
+        )
+    cls = registry.component_type(entry.type)
+    merged = {**entry.parameters, **inst.overrides}
+    try:
+        params = cls.Parameters.model_validate(merged)
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        key = str(first["loc"][0]) if first["loc"] else ""
+        if key in inst.overrides or first["type"] == "missing":
+            raise validation_error(exc, file=file, prefix=f"{where}.overrides") from None
+        raise validation_error(exc, file=entry.path, prefix="parameters") from None
+    return cls(name, params, inst.scale)
+
+
+def _resolve_nodes(spec: TopologySpec, instances: dict[str, Component], file: str | None) -> dict[str, list[Node]]:
+    used: dict[PortRef, str] = {}
+    nodes: dict[str, list[Node]] = {}
+    for domain_name, raw_nodes in spec.nodes.items():
+        if domain_name not in DOMAINS:
+            raise InputError(
+                f"unknown domain {domain_name!r} (known: {', '.join(DOMAINS)})", file=file, field=f"nodes.{domain_name}"
+            )
+        domain = DOMAINS[domain_name]
+        resolved = []
+        for index, raw in enumerate(raw_nodes):
+            where = f"nodes.{domain_name}[{index}]"
+            default_name = f"{domain_name}_{index + 1}"
+            name, port_names, across = _node_fields(raw, domain.across_field, default_name, file, where)
+            refs = []
+            for port_name in port_names:
+                ref = _port_ref(port_name, domain_name, instances, file, where)
+                if ref in used:
+                    raise InputError(f"port {ref.dotted!r} is used twice (also in {used[ref]})", file=file, field=where)
+                used[ref] = where
+                refs.append(ref)
+            if len(refs) < 2:
+                raise InputError(
+                    "a node needs at least two ports (a single port would be a disconnected arm)",
+                    file=file, field=where,
+                )
+            if across is None:
+                across = _nominal_across(refs, instances, file, where, domain.across_field)
+            resolved.append(Node(name=name, domain=domain_name, ports=refs, across_value=across))
+        names = [node.name for node in resolved]
+        duplicates = {n for n in names if names.count(n) > 1}
+        if duplicates:
+            raise InputError(f"node name {sorted(duplicates)[0]!r} is used twice", file=file, field=f"nodes.{domain_name}")
+        nodes[domain_name] = resolved
+    for inst_name, component in instances.items():
+        for port in component.ports:
+            if PortRef(inst_name, port.name) not in used:
+                raise InputError(
+                    f"port '{inst_name}.{port.name}' ({port.domain}) is not on any node", file=file, field="nodes"
+                )
+    return nodes
+
+
+def _node_fields(raw: Any, across_field: str, default_name: str, file: str | None, where: str):
+    if isinstance(raw, list):
+        return default_name, raw, None
+    if isinstance(raw, Mapping):
+        unknown = set(raw) - {"name", "ports", across_field}
+        if unknown:
+            raise InputError(
+                f"unknown key {sorted(unknown)[0]!r} (a node has 'ports', 'name' and '{across_field}')",
+                file=file, field=where,
+            )
+        if "ports" not in raw or not isinstance(raw["ports"], list):
+            raise InputError("a node mapping needs a list 'ports'", file=file, field=f"{where}.ports")
+        name = raw.get("name", default_name)
+        if not isinstance(name, str) or not NAME_PATTERN.match(name):
+            raise InputError("node names are lower-case words joined by single underscores", file=file, field=f"{where}.name")
+        across = raw.get(across_field)
+        if across is not None and (isinstance(across, bool) or not isinstance(across, (int, float))):
+            raise InputError("must be a number", file=file, field=f"{where}.{across_field}")
+        return name, raw["ports"], None if across is None else float(across)
+    raise InputError("a node is a list of ports or a mapping with 'ports'", file=file, field=where)
+
+
+def _port_ref(text: Any, domain: str, instances: dict[str, Component], file: str | None, where: str) -> PortRef:
+    if not isinstance(text, str) or text.count(".") != 1:
+        raise InputError(f"{text!r} is not a port: write 'instance.port' (e.g. 'ice.shaft')", file=file, field=where)
+    inst_name, port_name = text.split(".")
+    if inst_name not in instances:
+        raise InputError(f"unknown instance {inst_name!r} in port {text!r}", file=file, field=where)
+    component = instances[inst_name]
+    ports = {port.name: port for port in component.ports}
+    if port_name not in ports:
+        known = ", ".join(ports) or "none"
+        raise InputError(
+            f"unknown port {port_name!r} of {inst_name!r} (a {component.type_name}; its ports: {known})",
+            file=file, field=where,
+        )
+    if ports[port_name].domain != domain:
+        raise InputError(
+            f"port {text!r} is {ports[port_name].domain}, not {domain}", file=file, field=where
+        )
+    return PortRef(inst_name, port_name)
+
+
+def _nominal_across(refs: list[PortRef], instances: dict[str, Component], file, where, across_field) -> float | None:
+    values = {}
+    for ref in refs:
+        component = instances[ref.instance]
+        port = component.port(ref.port)
+        if port.nominal_across:
+            values[ref.dotted] = float(getattr(component.parameters, port.nominal_across))
+    distinct = set(values.values())
+    if len(distinct) > 1:
+        listed = ", ".join(f"{k}={v:g}" for k, v in values.items())
+        raise InputError(f"ports disagree on the node's nominal value ({listed}): set '{across_field}'", file=file, field=where)
+    return distinct.pop() if distinct else None

@@ -1,0 +1,58 @@
+"""Friction brake on the final-drive shaft (thesis section 4.1.4).
+
+The brake's torque is a required control. Its grid is a fraction ``u`` in [0, 1] of the
+braking demand: the power the drive cycle pushes into the brake's node while the vehicle
+decelerates. In traction the demand is zero, so the brake does nothing, and it can never
+deliver power (``torque * speed <= 0``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydantic import Field
+
+from ashev import Component, ComponentParameters, Control, Limit, Port, hookimpl
+
+
+class BrakeParameters(ComponentParameters):
+    mass_kg: float = Field(0.0, ge=0)
+    grid_points: int = Field(3, ge=1, description="default number of brake fractions (0, 0.5, 1)")
+
+
+def braking_torque(u, context):
+    """Torque for fraction ``u`` of the braking demand at the brake's node."""
+    through = np.asarray(context.node_through.get("disc", 0.0), dtype=float)
+    across = np.asarray(context.node_across.get("disc", 0.0), dtype=float)
+    delivered = through * across > 0  # the cycle delivers power into the node: braking
+    demand = np.where(delivered, through, 0.0)
+    return -np.asarray(u, dtype=float) * demand
+
+
+class Brake(Component):
+    type_name = "brake"
+    description = "Friction brake: absorbs a fraction of the braking demand at its node"
+    Parameters = BrakeParameters
+    ports = (Port("disc", "rotational", "brake disc, on the final-drive node"),)
+
+    def controls(self):
+        return [
+            Control(
+                "disc.torque",
+                priority=0,
+                required=True,
+                points=self.parameters.grid_points,
+                value_map=braking_torque,
+                description="fraction of the braking demand",
+            )
+        ]
+
+    def limits(self):
+        return [Limit("absorbs_only", ("disc.torque", "disc.speed"), lambda t, w: -t * w, "never delivers power")]
+
+    def mass_kg(self) -> float:
+        return self.parameters.mass_kg
+
+
+@hookimpl
+def ashev_component_types():
+    return [Brake]

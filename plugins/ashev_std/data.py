@@ -1,0 +1,28 @@
+"""Packaged data of the standard library: catalogue, example topologies and drive cycles."""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+
+from ashev import hookimpl
+
+
+def _package_dir(package: str) -> Path:
+    # The data folders are mapped from the repository's top level into these packages.
+    return Path(str(resources.files(package)))
+
+
+@hookimpl
+def ashev_catalogue_dirs():
+    return [_package_dir("ashev_std.catalogue")]
+
+
+@hookimpl
+def ashev_cycle_dirs():
+    return [_package_dir("ashev_std.cycles")]
+
+
+@hookimpl
+def ashev_topology_dirs():
+    return [_package_dir("ashev_std.topologies")]

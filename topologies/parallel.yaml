@@ -1,0 +1,17 @@
+name: parallel
+description: >-
+  Post-gearbox parallel hybrid: the engine drives the final drive through the 5-speed gearbox;
+  the traction motor sits after the gearbox, on the final-drive shaft.
+instances:
+  fd: {component: final_drive_3_93}
+  brake: {component: friction_brake}
+  ice: {component: engine_57kw}
+  gb: {component: gearbox_5speed}
+  em: {component: motor_50kw}
+  bat: {component: battery_nimh_6_5ah}
+nodes:
+  rotational:
+    - [fd.shaft, brake.disc, em.shaft, gb.flange_b]
+    - [ice.shaft, gb.flange_a]
+  electrical:
+    - {name: bus, ports: [em.terminal, bat.terminal]}
