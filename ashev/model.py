@@ -9,7 +9,8 @@ from typing import TYPE_CHECKING, Any, Mapping
 import numpy as np
 import sympy
 
-from .component import Component, Control, dotted_name
+from .component import Component, Control, ControlContext, dotted_name
+from .topology import PortRef
 
 if TYPE_CHECKING:
     from .assembly import SystemEquations
@@ -139,6 +140,36 @@ class Model:
                     "mode", required=True, choices=tuple(float(i) for i in range(len(component.modes)))
                 )
         return specs
+
+    def control_context(self, instance: str, exogenous: Mapping[str, Any]) -> ControlContext:
+        """What the controls of ``instance`` see of the exogenous values on their nodes."""
+        component = self.topology.instances[instance]
+        through, across = {}, {}
+        exogenous_names = set(self.exogenous)
+        for port in component.ports:
+            node = self.topology.node_of(PortRef(instance, port.name))
+            t_total, a_value = None, None
+            for ref in node.ports:
+                if ref.instance == instance and ref.port == port.name:
+                    continue
+                other = self.topology.instances[ref.instance]
+                t_name, a_name = (other.dotted(v) for v in other.port_variables(ref.port))
+                if t_name in exogenous_names:
+                    value = np.asarray(exogenous[t_name], dtype=float)
+                    t_total = value if t_total is None else t_total + value
+                if a_name in exogenous_names:
+                    a_value = np.asarray(exogenous[a_name], dtype=float)
+            if t_total is not None:
+                through[port.name] = t_total
+            if a_value is not None:
+                across[port.name] = a_value
+        return ControlContext(node_through=through, node_across=across)
+
+    def control_value(self, control: str, u: Any, exogenous: Mapping[str, Any]) -> np.ndarray:
+        """Physical value of ``control`` at normalised grid value ``u`` (or index if discrete)."""
+        instance = control.split(".", 1)[0]
+        spec = self.control_specs()[control]
+        return spec.to_value(np.asarray(u), self.control_context(instance, exogenous))
 
     # -- numbers ------------------------------------------------------------------------
     def evaluate(

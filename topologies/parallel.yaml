@@ -1,7 +1,8 @@
 name: parallel
 description: >-
   Post-gearbox parallel hybrid: the engine drives the final drive through the 5-speed gearbox;
-  the traction motor sits after the gearbox, on the final-drive shaft.
+  the traction motor sits after the gearbox, on the final-drive shaft. The engine is on
+  flange_b, which turns at the gear ratio times the final-drive shaft speed.
 instances:
   fd: {component: final_drive_3_93}
   brake: {component: friction_brake}
@@ -11,7 +12,7 @@ instances:
   bat: {component: battery_nimh_6_5ah}
 nodes:
   rotational:
-    - [fd.shaft, brake.disc, em.shaft, gb.flange_b]
-    - [ice.shaft, gb.flange_a]
+    - [fd.shaft, brake.disc, em.shaft, gb.flange_a]
+    - [ice.shaft, gb.flange_b]
   electrical:
     - {name: bus, ports: [em.terminal, bat.terminal]}

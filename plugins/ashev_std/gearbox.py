@@ -30,8 +30,8 @@ class Gearbox(Component):
     description = "Discrete gearbox, lossless (thesis eq. 3.12); gear ratio as a control"
     Parameters = GearboxParameters
     ports = (
-        Port("flange_a", "rotational", "input side (speed multiplied by the ratio at flange_b)"),
-        Port("flange_b", "rotational", "output side"),
+        Port("flange_a", "rotational", "low-speed side for ratios above 1"),
+        Port("flange_b", "rotational", "turns at ratio times the speed of flange_a"),
     )
     variables = ("ratio",)
 

@@ -1,0 +1,89 @@
+"""The ``ashev`` command line.
+
+Every command reports bad input as one line naming the file and field, with exit status 2 and
+no traceback.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from typing import Any
+
+import click
+
+from .errors import AshevError, InputError
+from .plugins import default_registry
+
+
+def _emit_json(data: Any) -> None:
+    click.echo(json.dumps(data, indent=2, sort_keys=False))
+
+
+@click.group()
+@click.version_option(package_name="ashev")
+def cli() -> None:
+    """ashev: design hybrid-electric powertrains automatically."""
+
+
+@cli.command("plugins")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+def plugins_command(as_json: bool) -> None:
+    """List the component types and the distribution providing each."""
+    registry = default_registry()
+    rows = [
+        {
+            "type": name,
+            "distribution": registry.providers[name],
+            "class": f"{cls.__module__}.{cls.__qualname__}",
+            "ports": [{"name": p.name, "domain": p.domain} for p in cls.ports],
+            "description": cls.description,
+        }
+        for name, cls in sorted(registry.component_types.items())
+    ]
+    if as_json:
+        _emit_json({"component_types": rows})
+        return
+    width = max((len(r["type"]) for r in rows), default=4)
+    for row in rows:
+        ports = ", ".join(f"{p['name']} ({p['domain']})" for p in row["ports"])
+        click.echo(f"{row['type']:<{width}}  {row['distribution']:<12}  ports: {ports}")
+
+
+@cli.command("equations")
+@click.argument("topology")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+def equations_command(topology: str, as_json: bool) -> None:
+    """Print a topology's incidence matrices, system equations, drivers and solution."""
+    from .report import equations_report, format_equations
+
+    report = equations_report(topology)
+    if as_json:
+        _emit_json(report)
+    else:
+        click.echo(format_equations(report))
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point: run the CLI, turning input errors into one line and exit status 2."""
+    try:
+        cli.main(args=argv, prog_name="ashev", standalone_mode=False)
+    except click.exceptions.Abort:
+        click.echo("aborted", err=True)
+        return 130
+    except click.ClickException as exc:
+        exc.show()
+        return exc.exit_code
+    except InputError as exc:
+        click.echo(f"error: {exc}", err=True)
+        return 2
+    except AshevError as exc:
+        click.echo(f"error: {exc}", err=True)
+        return 1
+    except click.exceptions.Exit as exc:
+        return exc.exit_code
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,105 @@
+"""The ``ashev equations`` report: what assembly produced, as data and as text."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from .assembly import assemble
+from .component import dotted_name
+from .model import OK
+from .topology import load_topology
+
+
+def _matrix(m) -> list[list[int]]:
+    return [[int(m[i, j]) for j in range(m.cols)] for i in range(m.rows)]
+
+
+def equations_report(path: str) -> dict[str, Any]:
+    """The report of ``ashev equations`` as JSON-ready data."""
+    model = assemble(load_topology(path))
+    incidence = {}
+    for domain, graph in model.graphs.items():
+        branches, chords, a_f, b_f = graph.fundamental_matrices()
+        incidence[domain] = {
+            "nodes": graph.nodes,
+            "edges": graph.edges,
+            "matrix": _matrix(graph.incidence()),
+            "tree": {"branches": branches, "chords": chords},
+            "cutset_matrix": _matrix(a_f),
+            "circuit_matrix": _matrix(b_f),
+        }
+    report: dict[str, Any] = {
+        "topology": model.topology.name,
+        "status": model.status,
+        "incidence": incidence,
+    }
+    if len(model.solutions) == 1:
+        solution = model.single
+        report["equations"] = [eq.text() for eq in solution.system.equations]
+        report.update(_driver_fields(model, solution))
+    else:
+        report["equations"] = {}
+        report["modes"] = {}
+        for combo, solution in model.solutions.items():
+            label = ",".join(combo)
+            report["equations"][label] = [eq.text() for eq in solution.system.equations]
+            report["modes"][label] = _driver_fields(model, solution)
+        report["exogenous"] = list(model.exogenous)
+        report["controls"] = list(model.controls)
+        report["drivers"] = list(model.drivers)
+    report["parameters"] = model.parameters
+    return report
+
+
+def _driver_fields(model, solution) -> dict[str, Any]:
+    drivers = [dotted_name(d) for d in solution.drivers]
+    exogenous = [d for d in drivers if d in model.exogenous]
+    return {
+        "status": solution.status,
+        "exogenous": exogenous,
+        "controls": [d for d in drivers if d not in exogenous],
+        "drivers": drivers,
+        "driver_sets_tried": solution.tried,
+        "solution": {
+            dotted_name(v): str(solution.solution[v]) for v in solution.unknowns
+        } if solution.status == OK else {},
+    }
+
+
+def _format_matrix(rows: list[str], cols: list[str], matrix: list[list[int]]) -> list[str]:
+    width = max([len(c) for c in cols] + [2])
+    label = max([len(r) for r in rows] + [1])
+    lines = [" " * (label + 2) + " ".join(f"{c:>{width}}" for c in cols)]
+    for name, row in zip(rows, matrix):
+        lines.append(f"{name:<{label}}  " + " ".join(f"{v:>{width}}" for v in row))
+    return lines
+
+
+def format_equations(report: dict[str, Any]) -> str:
+    out = [f"topology: {report['topology']}", f"status: {report['status']}", ""]
+    for domain, inc in report["incidence"].items():
+        out.append(f"{domain} reduced incidence matrix (nodes x edges):")
+        out += _format_matrix(inc["nodes"], inc["edges"], inc["matrix"])
+        ordered = inc["tree"]["branches"] + inc["tree"]["chords"]
+        out.append(f"{domain} fundamental cutset matrix A_f (branches first):")
+        out += _format_matrix(inc["tree"]["branches"], ordered, inc["cutset_matrix"])
+        if inc["tree"]["chords"]:
+            out.append(f"{domain} fundamental circuit matrix B_f:")
+            out += _format_matrix(inc["tree"]["chords"], ordered, inc["circuit_matrix"])
+        out.append("")
+    sections = [("", report)] if "modes" not in report else list(report["modes"].items())
+    for label, part in sections:
+        equations = report["equations"] if not label else report["equations"][label]
+        if label:
+            out.append(f"mode {label}: {part['status']}")
+        out.append("system equations:")
+        out += [f"  {eq}" for eq in equations]
+        out.append("exogenous: " + ", ".join(part["exogenous"]))
+        out.append("controls:  " + ", ".join(part["controls"]))
+        if part["status"] == OK:
+            out.append("solution:")
+            out += [f"  {name} = {expr}" for name, expr in part["solution"].items()]
+        out.append("")
+    if report["parameters"]:
+        out.append("runtime parameters: " + ", ".join(f"{k}={v:g}" for k, v in report["parameters"].items()))
+    return "\n".join(out)

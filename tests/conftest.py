@@ -1,0 +1,23 @@
+"""Test configuration: hermetic plugin loading and shared helpers."""
+
+from __future__ import annotations
+
+import os
+
+# Only the ashev distribution's own plugins load unless a test asks for more.
+os.environ.setdefault("ASHEV_DISABLE_PLUGIN_AUTOLOAD", "1")
+
+import pytest  # noqa: E402
+
+
+
+@pytest.fixture
+def write_yaml(tmp_path):
+    """Write a YAML text to a file in tmp_path and return its path."""
+
+    def write(text: str, name: str = "topology.yaml") -> Path:
+        path = tmp_path / name
+        path.write_text(text, encoding="utf-8")
+        return path
+
+    return write

@@ -1,0 +1,125 @@
+"""Graph Theoretic Method assembly: the powersplit's eq. 4.27 and the general machinery."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import sympy
+
+import ashev
+from ashev.cli import main
+from ashev.model import NO_SOLUTION
+
+
+def parsed(solution: dict[str, str]) -> dict[str, sympy.Expr]:
+    return {k: sympy.sympify(v) for k, v in solution.items()}
+
+
+def test_powersplit_reproduces_eq_4_27(capsys):
+    assert main(["equations", "powersplit", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["status"] == "ok"
+    assert report["drivers"] == [
+        "fd.shaft.torque", "fd.shaft.speed", "brake.disc.torque", "ice.shaft.torque", "ice.shaft.speed",
+    ]
+    assert report["exogenous"] == ["fd.shaft.torque", "fd.shaft.speed"]
+    sol = parsed(report["solution"])
+    t_ice, w_ice, t_fd, w_fd, t_brake = sympy.symbols(
+        "ice__shaft__torque ice__shaft__speed fd__shaft__torque fd__shaft__speed brake__disc__torque"
+    )
+    R = sympy.Rational(13, 18)
+    # Exact rationals, not 0.722 / 0.277 as the thesis printed them.
+    assert sol["gen.shaft.torque"] == -sympy.Rational(5, 18) * t_ice
+    assert sol["psd.ring.torque"] == R * t_ice
+    assert sol["psd.sun.torque"] == sympy.Rational(5, 18) * t_ice
+    assert sol["psd.carrier.torque"] == -t_ice
+    assert sol["em.shaft.torque"] == -R * t_ice - t_fd - t_brake
+    assert sol["gen.shaft.speed"] == sympy.Rational(18, 5) * w_ice - sympy.Rational(13, 5) * w_fd
+    assert sol["em.shaft.speed"] == w_fd
+    assert sol["psd.carrier.speed"] == w_ice
+    bus = sympy.Symbol("bus__voltage")
+    assert sol["em.terminal.voltage"] == bus and sol["bat.terminal.voltage"] == bus
+
+
+def test_json_has_the_documented_keys(capsys):
+    assert main(["equations", "parallel", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    for key in ("status", "incidence", "equations", "exogenous", "controls", "drivers", "solution"):
+        assert key in report
+    rot = report["incidence"]["rotational"]
+    assert set(rot) >= {"nodes", "edges", "matrix"}
+    assert len(rot["matrix"]) == len(rot["nodes"]) and len(rot["matrix"][0]) == len(rot["edges"])
+    assert all(isinstance(e, str) for e in report["equations"])
+    assert report["drivers"] == report["exogenous"] + report["controls"]
+    # Expressions parse back with sympy.
+    for expr in report["solution"].values():
+        sympy.sympify(expr)
+
+
+def test_text_report_prints_matrices_and_solution(capsys):
+    assert main(["equations", "series"]) == 0
+    text = capsys.readouterr().out
+    assert "reduced incidence matrix" in text and "fundamental cutset matrix" in text
+    assert "gen.shaft.torque = -ice__shaft__torque" in text
+
+
+def test_parallel_gear_ratio_is_a_driver():
+    model = ashev.assemble(ashev.load_topology("parallel"))
+    assert "gb.ratio" in model.controls
+    out = model.evaluate({
+        "fd.shaft.torque": -100.0, "fd.shaft.speed": 100.0, "brake.disc.torque": 0.0,
+        "gb.ratio": 2.0, "ice.shaft.torque": 30.0,
+    })
+    assert float(out["ice.shaft.speed"]) == pytest.approx(200.0)  # flange_b turns at ratio x flange_a
+    assert float(out["em.shaft.torque"]) == pytest.approx(100.0 - 60.0)
+
+
+def test_evaluate_broadcasts_arrays():
+    model = ashev.assemble(ashev.load_topology("powersplit"))
+    t = np.linspace(0, 100, 7)[:, None]
+    w = np.linspace(100, 400, 5)[None, :]
+    values = {"fd.shaft.torque": -50.0, "fd.shaft.speed": 80.0, "brake.disc.torque": 0.0,
+              "ice.shaft.torque": t, "ice.shaft.speed": w}
+    out = model.evaluate(values)
+    assert out["gen.shaft.speed"].shape == (7, 5)
+    assert np.allclose(out["gen.shaft.torque"], -5 / 18 * np.broadcast_to(t, (7, 5)))
+    with pytest.raises(KeyError, match="ice.shaft.speed"):
+        model.evaluate({k: v for k, v in values.items() if k != "ice.shaft.speed"})
+
+
+def test_no_valid_driver_set_is_a_status_not_an_exception():
+    # Sun and carrier on one shaft lock the planetary set: the ring can carry no torque, so the
+    # final drive's (exogenous) torque would have to be balanced by the brake alone.
+    topo = ashev.topology_from_dict({
+        "instances": {"fd": {"component": "final_drive_3_93"}, "brake": {"component": "friction_brake"},
+                      "psd": {"component": "planetary_78_30"}},
+        "nodes": {"rotational": [["fd.shaft", "brake.disc", "psd.ring"], ["psd.sun", "psd.carrier"]]},
+    })
+    model = ashev.assemble(topo)
+    assert model.status == NO_SOLUTION
+    with pytest.raises(ValueError, match="no_solution"):
+        model.evaluate({})
+
+
+def test_rescaling_reuses_the_symbolic_solution():
+    small = ashev.assemble(ashev.load_topology("powersplit"))
+    spec = ashev.load_topology("powersplit").spec.model_dump()
+    spec["instances"]["em"]["scale"] = 2.0
+    spec["nodes"]["electrical"][0]["voltage_v"] = 300.0
+    big = ashev.assemble(ashev.topology_from_dict(spec))
+    assert big.single is small.single  # structure cache hit
+    assert big.parameters["bus.voltage"] == 300.0 and big.parameters["em.scale"] == 2.0
+    values = {d: 10.0 for d in big.drivers}
+    p_small = small.evaluate(values)["em.electrical_power"]
+    p_big = big.evaluate(values)["em.electrical_power"]
+    assert float(p_small) == pytest.approx(float(p_big))  # constant-efficiency map: same power
+    assert float(big.evaluate(values)["em.terminal.current"]) == pytest.approx(-float(p_big) / 300.0)
+
+
+def test_driver_order_is_lexicographic_over_ranked_candidates():
+    # Series: engine torque and speed are the first pair tried and are valid.
+    model = ashev.assemble(ashev.load_topology("series"))
+    assert model.single.tried == 1
+    assert model.controls == ("brake.disc.torque", "ice.shaft.torque", "ice.shaft.speed")

@@ -1,0 +1,68 @@
+"""Discrete modes: one set of terminal equations per mode, the mode being a control."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+import ashev
+from ashev.catalogue import CatalogueEntry, load_catalogue
+from ashev.plugins import build_registry, get_plugin_manager
+
+
+class Clutch(ashev.Component):
+    type_name = "test_clutch"
+    ports = (ashev.Port("a", "rotational"), ashev.Port("b", "rotational"))
+    modes = ("open", "engaged")
+
+    def equations(self, mode=None):
+        ta, tb, wa, wb = (self.var(v) for v in ("a.torque", "b.torque", "a.speed", "b.speed"))
+        if mode == "engaged":
+            return [ta + tb, wa - wb]
+        return [ta, tb]
+
+
+class ClutchPlugin:
+    @ashev.hookimpl
+    def ashev_component_types(self):
+        return [Clutch]
+
+
+def clutched_parallel():
+    registry = build_registry(get_plugin_manager([("clutch", ClutchPlugin())], autoload=False))
+    catalogue = load_catalogue(registry)
+    catalogue.add(CatalogueEntry("clutch", "test_clutch", {}, "", [], Path("test")))
+    return ashev.topology_from_dict(
+        {
+            "instances": {
+                "fd": {"component": "final_drive_3_93"}, "brake": {"component": "friction_brake"},
+                "ice": {"component": "engine_57kw"}, "cl": {"component": "clutch"},
+                "gb": {"component": "gearbox_5speed"}, "em": {"component": "motor_50kw"},
+                "bat": {"component": "battery_nimh_6_5ah"},
+            },
+            "nodes": {
+                "rotational": [["fd.shaft", "brake.disc", "em.shaft", "gb.flange_a"],
+                               ["gb.flange_b", "cl.b"], ["cl.a", "ice.shaft"]],
+                "electrical": [["em.terminal", "bat.terminal"]],
+            },
+        },
+        registry=registry,
+        catalogue=catalogue,
+    )
+
+
+def test_each_mode_has_its_own_drivers_and_the_mode_selects():
+    model = ashev.assemble(clutched_parallel())
+    assert model.status == "ok"
+    open_, engaged = model.solutions[("open",)], model.solutions[("engaged",)]
+    assert "ice__shaft__speed" in map(str, open_.drivers)  # a disconnected engine's speed is free
+    assert "ice__shaft__torque" in map(str, engaged.drivers)
+    assert "cl.mode" in model.controls
+    values = {d: 0.0 for d in model.drivers}
+    values.update({"fd.shaft.torque": -100.0, "fd.shaft.speed": 50.0, "gb.ratio": 2.0,
+                   "ice.shaft.torque": 40.0, "ice.shaft.speed": 77.0, "cl.mode": np.array([0, 1])})
+    out = model.evaluate(values)
+    assert np.allclose(out["ice.shaft.speed"], [77.0, 100.0])  # free when open, geared when engaged
+    assert np.allclose(out["em.shaft.torque"], [100.0, 100.0 - 80.0])
+    assert np.allclose(out["cl.a.torque"], [0.0, -40.0])
