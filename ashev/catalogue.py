@@ -19,6 +19,7 @@ from typing import Any, Iterable
 
 from pydantic import BaseModel, ConfigDict, ValidationError
 
+from .component import Component
 from .errors import InputError
 from .plugins import Registry
 from .yamlio import read_yaml, validation_error
@@ -95,3 +96,34 @@ def load_entry(path: Path) -> CatalogueEntry:
 
 def load_catalogue(registry: Registry, extra_dirs: Iterable[Path] = ()) -> Catalogue:
     return Catalogue.from_dirs([*registry.catalogue_dirs, *map(Path, extra_dirs)])
+
+
+def build_component(
+    entry: CatalogueEntry,
+    registry: Registry,
+    name: str,
+    *,
+    scale: float = 1.0,
+    overrides: dict[str, Any] | None = None,
+    file: str | None = None,
+    where: str = "",
+) -> Component:
+    """An instance of ``entry``'s component type, its parameters validated.
+
+    A bad value is reported in the topology ``file`` at ``where.overrides.<key>`` when it came
+    from ``overrides``, else in the catalogue entry's own file.
+    """
+    overrides = overrides or {}
+    if entry.type not in registry.component_types:
+        known = ", ".join(sorted(registry.component_types)) or "none"
+        raise InputError(f"unknown component type {entry.type!r} (registered types: {known})", file=entry.path, field="type")
+    cls = registry.component_type(entry.type)
+    try:
+        params = cls.Parameters.model_validate({**entry.parameters, **overrides})
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        key = str(first["loc"][0]) if first["loc"] else ""
+        if key in overrides:
+            raise validation_error(exc, file=file, prefix=f"{where}.overrides" if where else "overrides") from None
+        raise validation_error(exc, file=entry.path, prefix="parameters") from None
+    return cls(name, params, scale)

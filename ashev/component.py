@@ -306,6 +306,10 @@ class Component:
         """Mass of this instance at its scale (the scaling law of its mass)."""
         return 0.0
 
+    def fits(self) -> dict[str, dict[str, Any]]:
+        """Quality of every fitted map, by name: at least ``r2`` and ``max_abs_error``."""
+        return {}
+
     def plots(self) -> Sequence[Any]:
         """Component-specific plots (used by later layers); none by default."""
         return ()

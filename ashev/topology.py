@@ -28,7 +28,7 @@ from typing import Any, Mapping
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from .catalogue import Catalogue, load_catalogue
+from .catalogue import Catalogue, build_component, load_catalogue
 from .component import Component
 from .domains import DOMAINS
 from .errors import InputError
@@ -180,23 +180,10 @@ def _instantiate(name: str, inst: InstanceSpec, catalogue: Catalogue, registry: 
         )
     if inst.component not in catalogue:
         raise InputError(f"unknown catalogue entry {inst.component!r}", file=file, field=f"{where}.component")
-    entry = catalogue[inst.component]
-    if entry.type not in registry.component_types:
-        known = ", ".join(sorted(registry.component_types)) or "none"
-        raise InputError(
-            f"unknown component type {entry.type!r} (registered types: {known})", file=entry.path, field="type"
-        )
-    cls = registry.component_type(entry.type)
-    merged = {**entry.parameters, **inst.overrides}
-    try:
-        params = cls.Parameters.model_validate(merged)
-    except ValidationError as exc:
-        first = exc.errors()[0]
-        key = str(first["loc"][0]) if first["loc"] else ""
-        if key in inst.overrides or first["type"] == "missing":
-            raise validation_error(exc, file=file, prefix=f"{where}.overrides") from None
-        raise validation_error(exc, file=entry.path, prefix="parameters") from None
-    return cls(name, params, inst.scale)
+    return build_component(
+        catalogue[inst.component], registry, name, scale=inst.scale, overrides=inst.overrides,
+        file=file, where=where,
+    )
 
 
 def _resolve_nodes(spec: TopologySpec, instances: dict[str, Component], file: str | None) -> dict[str, list[Node]]:

@@ -112,10 +112,13 @@ def test_rescaling_reuses_the_symbolic_solution():
     assert big.single is small.single  # structure cache hit
     assert big.parameters["bus.voltage"] == 300.0 and big.parameters["em.scale"] == 2.0
     values = {d: 10.0 for d in big.drivers}
-    p_small = small.evaluate(values)["em.electrical_power"]
-    p_big = big.evaluate(values)["em.electrical_power"]
-    assert float(p_small) == pytest.approx(float(p_big))  # constant-efficiency map: same power
-    assert float(big.evaluate(values)["em.terminal.current"]) == pytest.approx(-float(p_big) / 300.0)
+    out_small, out_big = small.evaluate(values), big.evaluate(values)
+    torque, speed = float(out_big["em.shaft.torque"]), float(out_big["em.shaft.speed"])
+    # The rebound output map is the scaled machine's: P'(tau, w) = 2 P(tau / 2, w).
+    small_em = small.topology.instances["em"]
+    assert float(out_big["em.electrical_power"]) == pytest.approx(2 * float(small_em.electrical_power(torque / 2, speed)))
+    assert float(out_small["em.electrical_power"]) == pytest.approx(float(small_em.electrical_power(torque, speed)))
+    assert float(out_big["em.terminal.current"]) == pytest.approx(-float(out_big["em.electrical_power"]) / 300.0)
 
 
 def test_driver_order_is_lexicographic_over_ranked_candidates():

@@ -1,52 +1,157 @@
-"""Battery (thesis section 3.1.7).
+"""Battery: equivalent circuit with SOC-dependent open-circuit voltage and resistance
+(thesis section 3.1.7).
 
 One electrical port. The bus it sits on works at a nominal voltage, a property of the
 electrical node; the battery only supplies the default (``nominal_voltage_v``), so two storages
-can share one bus. It has no terminal equation: its current is whatever the bus needs. Its
-state of charge is a state: ``SOC -= I * dt / (3600 * Q)``, with the current positive on
-discharge (power delivered to the bus).
+can share one bus. It has no terminal equation: its current is whatever the bus needs, and
+``P = I * V`` is the power it delivers to the bus (positive on discharge).
+
+Inside, the cells see ``P_cell = P / eta_inv`` on discharge and ``P * eta_inv`` on charge (eq.
+3.14's inverter efficiency, applied so that losses always cost energy), and the cell current
+solves ``P_cell = I * (V_oc - R * I)`` (eq. 3.14 solved for current):
+
+    I = (V_oc - sqrt(V_oc**2 - 4 R P_cell)) / (2 R)
+
+with the discharge or charge resistance. State of charge: ``SOC -= I * dt / (3600 Q)``, with
+the coulombic efficiency multiplying the charging current. Power limits follow from the cell
+voltage limits: ``P_dis = V_min (V_oc - V_min) / R_dis`` and ``P_chg = V_max (V_max - V_oc) /
+R_chg`` (capped by the matched-load power ``V_oc**2 / 4R``).
+
+Scaling (Table 3.1): capacity and mass times ``S``, resistance divided by ``S`` (cells in
+parallel), so power limits scale by ``S`` and the voltages stay.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from ashev import Component, ComponentParameters, Limit, Port, State, hookimpl
 
 
 class BatteryParameters(ComponentParameters):
+    soc: tuple[float, ...]
+    module_ocv_v: tuple[float, ...]
+    module_discharge_resistance_ohm: tuple[float, ...]
+    module_charge_resistance_ohm: tuple[float, ...]
+    modules_in_series: int = Field(gt=0)
     capacity_ah: float = Field(gt=0)
     nominal_voltage_v: float = Field(gt=0)
-    max_discharge_power_kw: float = Field(gt=0)
-    max_charge_power_kw: float = Field(gt=0)
+    module_min_voltage_v: float = Field(gt=0)
+    module_max_voltage_v: float = Field(gt=0)
+    coulombic_efficiency: float = Field(gt=0, le=1)
+    inverter_efficiency: float = Field(gt=0, le=1)
     mass_kg: float = Field(ge=0)
+    soc_min: float = Field(0.4, ge=0, le=1)
+    soc_max: float = Field(0.8, ge=0, le=1)
+    soc_initial: float = Field(0.6, ge=0, le=1)
+
+    @model_validator(mode="after")
+    def _tables(self):
+        n = len(self.soc)
+        columns = (self.module_ocv_v, self.module_discharge_resistance_ohm, self.module_charge_resistance_ohm)
+        if n < 2 or any(len(c) != n for c in columns):
+            raise ValueError("soc, module_ocv_v and the resistances need the same length (at least 2)")
+        if np.any(np.diff(self.soc) <= 0):
+            raise ValueError("soc must increase")
+        if not self.soc_min <= self.soc_initial <= self.soc_max:
+            raise ValueError("need soc_min <= soc_initial <= soc_max")
+        return self
 
 
 class Battery(Component):
     type_name = "battery"
-    description = "Battery on a bus at its nominal voltage; state of charge as a state"
+    description = "Battery equivalent circuit: OCV and resistance vs SOC; SOC as a state"
     Parameters = BatteryParameters
     ports = (Port("terminal", "electrical", "pack terminal", nominal_across="nominal_voltage_v"),)
 
+    # -- equivalent circuit -------------------------------------------------------------
     def capacity_ah(self) -> float:
         return self.parameters.capacity_ah * self.scale
 
-    def soc_transition(self, soc, dt_s, current):
-        return soc - np.asarray(current) * dt_s / (3600.0 * self.capacity_ah())
+    def ocv(self, soc):
+        p = self.parameters
+        return p.modules_in_series * np.interp(soc, p.soc, p.module_ocv_v)
+
+    def resistance(self, soc, charging):
+        p = self.parameters
+        r_dis = np.interp(soc, p.soc, p.module_discharge_resistance_ohm)
+        r_chg = np.interp(soc, p.soc, p.module_charge_resistance_ohm)
+        return p.modules_in_series * np.where(charging, r_chg, r_dis) / self.scale
+
+    def cell_power(self, terminal_power):
+        """Power at the cells for a power delivered to the bus (inverter losses always cost)."""
+        eta = self.parameters.inverter_efficiency
+        terminal_power = np.asarray(terminal_power, dtype=float)
+        return np.where(terminal_power > 0, terminal_power / eta, terminal_power * eta)
+
+    def cell_current(self, terminal_power, soc):
+        """Cell current [A] (positive on discharge); NaN beyond the matched-load power."""
+        power = self.cell_power(terminal_power)
+        voc = self.ocv(soc)
+        r = self.resistance(soc, power < 0)
+        discriminant = voc * voc - 4.0 * r * power
+        with np.errstate(invalid="ignore"):
+            return np.where(discriminant >= 0, (voc - np.sqrt(discriminant)) / (2.0 * r), np.nan)
+
+    def terminal_voltage(self, terminal_power, soc):
+        return self.ocv(soc) - self.resistance(soc, self.cell_power(terminal_power) < 0) * self.cell_current(
+            terminal_power, soc
+        )
+
+    def power_limits(self, soc):
+        """Largest discharge and charge power at the bus terminal [W], at this SOC."""
+        p = self.parameters
+        n = p.modules_in_series
+        v_min, v_max = p.module_min_voltage_v * n, p.module_max_voltage_v * n
+        voc = self.ocv(soc)
+        r_dis, r_chg = self.resistance(soc, False), self.resistance(soc, True)
+        discharge = np.minimum(v_min * np.maximum(voc - v_min, 0.0) / r_dis, voc * voc / (4.0 * r_dis))
+        charge = v_max * np.maximum(v_max - voc, 0.0) / r_chg
+        eta = p.inverter_efficiency
+        return discharge * eta, charge / eta
+
+    def soc_change(self, soc, dt_s, terminal_power, *, fixed_voltage: float | None = None):
+        """SOC after ``dt_s`` delivering ``terminal_power``; NaN where a limit is broken.
+
+        With ``fixed_voltage`` the cell current is ``P_cell / V`` (the thesis's nominal-voltage
+        simplification, eq. 3.14 with V = 271 V) instead of the equivalent circuit's.
+        """
+        soc = np.asarray(soc, dtype=float)
+        if fixed_voltage is None:
+            current = self.cell_current(terminal_power, soc)
+        else:
+            current = self.cell_power(terminal_power) / fixed_voltage
+        charge_eff = np.where(current < 0, self.parameters.coulombic_efficiency, 1.0)
+        new_soc = soc - charge_eff * current * dt_s / (3600.0 * self.capacity_ah())
+        discharge, charge = self.power_limits(soc)
+        within = (terminal_power <= discharge + 1e-9) & (-np.asarray(terminal_power) <= charge + 1e-9)
+        return np.where(within, new_soc, np.nan)
+
+    # -- declarations -------------------------------------------------------------------
+    def transition(self, soc, dt_s, current, voltage):
+        return self.soc_change(soc, dt_s, np.asarray(current) * np.asarray(voltage))
 
     def states(self):
-        return [State("soc", "-", 0.4, 0.8, 0.6, 0.6, ("terminal.current",), self.soc_transition, "state of charge")]
+        p = self.parameters
+        return [
+            State("soc", "-", p.soc_min, p.soc_max, p.soc_initial, p.soc_initial,
+                  ("terminal.current", "terminal.voltage"), self.transition, "state of charge")
+        ]
 
     def limits(self):
         p = self.parameters
+        window = np.linspace(p.soc_min, p.soc_max, 41)
+        discharge, charge = self.power_limits(window)
+        # The table keeps what is feasible somewhere in the SOC window; the state transition
+        # enforces the limits at the actual SOC.
+        top_discharge, top_charge = float(discharge.max()), float(charge.max())
 
         def power(i, v):
             delivered = i * v
-            return np.minimum(p.max_discharge_power_kw * 1e3 * self.scale - delivered,
-                              delivered + p.max_charge_power_kw * 1e3 * self.scale)
+            return np.minimum(top_discharge - delivered, delivered + top_charge)
 
-        return [Limit("power", ("terminal.current", "terminal.voltage"), power)]
+        return [Limit("power", ("terminal.current", "terminal.voltage"), power, "charge/discharge power")]
 
     def mass_kg(self) -> float:
         return self.parameters.mass_kg * self.scale

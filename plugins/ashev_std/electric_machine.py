@@ -7,37 +7,132 @@ and ``tau*omega * eta`` when generating, so losses always cost energy (eq. 3.10 
 ``eta * tau * omega`` in both quadrants, would let a motor draw less than it delivers). The
 terminal equation is ``I * V + P = 0`` (eq. 3.11 with the sign convention: the power delivered
 to the bus is ``-P``).
+
+The efficiency is a 4-4 polynomial (eq. 3.9) fitted by least squares to the measured cells of
+the map, separately for motoring and generating, in normalised ``|tau|`` and ``|omega|`` (the
+maps are symmetric under reversing both). Scaling keeps efficiency at corresponding points:
+``P'(tau, omega) = S * P(tau / S, omega)``, torque envelope times ``S``.
 """
 
 from __future__ import annotations
 
+from functools import cached_property
+
 import numpy as np
-from pydantic import Field
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ashev import Component, ComponentParameters, Control, Limit, Output, Port, hookimpl
 
+from .tables import RPM, Curve, check_grid, fit_quality, poly44_eval, poly44_terms
+
+
+class EfficiencyMap(BaseModel):
+    """A four-quadrant efficiency map in source units, torque delivered to the shaft."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    speeds_rpm: tuple[float, ...]
+    torques_nm: tuple[float, ...]
+    efficiency: tuple[tuple[float, ...], ...]
+    placeholder_speeds_rpm: tuple[float, ...] = ()
+    placeholder_torques_nm: tuple[float, ...] = ()
+
+    @model_validator(mode="after")
+    def _shape(self):
+        check_grid(self.speeds_rpm, self.torques_nm, self.efficiency, "efficiency_map")
+        return self
+
 
 class ElectricMachineParameters(ComponentParameters):
-    max_power_kw: float = Field(gt=0)
-    max_torque_nm: float = Field(gt=0)
-    max_speed_rad_s: float = Field(gt=0)
-    efficiency: float = Field(gt=0, le=1, description="constant efficiency in both quadrants")
+    efficiency_map: EfficiencyMap
+    envelope: Curve  # continuous torque magnitude against speed magnitude, source units
+    torque_factor: float = Field(1.0, gt=0)
+    speed_factor: float = Field(1.0, gt=0)
+    max_speed_rpm: float = Field(gt=0, description="speed rating after axis scaling")
     mass_kg: float = Field(ge=0)
+    torque_points: int = Field(21, ge=2)
+    speed_points: int = Field(21, ge=2)
+
+
+MODES = {"motoring": 1.0, "generating": -1.0}  # sign of torque * speed
+
+
+class MachineMap:
+    """Fits and envelope of one catalogue entry (shared by its instances)."""
+
+    def __init__(self, p: ElectricMachineParameters):
+        m = p.efficiency_map
+        speeds = np.asarray(m.speeds_rpm)
+        torques = np.asarray(m.torques_nm)
+        eff = np.asarray(m.efficiency)
+        env_speed = np.asarray(p.envelope.speeds_rpm)
+        env_torque = np.asarray(p.envelope.torques_nm)
+        self.envelope_speeds = env_speed * RPM * p.speed_factor
+        self.envelope_torques = env_torque * p.torque_factor
+        self.max_speed = p.max_speed_rpm * RPM
+        self.torque_ref = float(np.max(np.abs(torques))) * p.torque_factor
+        self.speed_ref = float(np.max(np.abs(speeds))) * RPM * p.speed_factor
+
+        w_grid, t_grid = np.meshgrid(speeds, torques, indexing="ij")
+        placeholder = np.isin(w_grid, m.placeholder_speeds_rpm) | np.isin(t_grid, m.placeholder_torques_nm)
+        above = np.abs(t_grid) > np.interp(np.abs(w_grid), env_speed, env_torque) + 1e-9
+        self.coefficients, self.fit = {}, {}
+        for mode, sign in MODES.items():
+            quadrant = np.sign(w_grid * t_grid) == sign
+            use = quadrant & ~placeholder & ~above
+            x = np.abs(t_grid[use]) * p.torque_factor / self.torque_ref
+            y = np.abs(w_grid[use]) * RPM * p.speed_factor / self.speed_ref
+            coefficients, *_ = np.linalg.lstsq(poly44_terms(x, y), eff[use], rcond=None)
+            self.coefficients[mode] = coefficients
+            excluded = [[float(w), float(t)] for w, t in zip(w_grid[quadrant & placeholder], t_grid[quadrant & placeholder])]
+            self.fit[mode] = {
+                **fit_quality(eff[use], poly44_eval(coefficients, x, y)),
+                "form": "4-4 polynomial in |torque|/%g N*m and |speed|/%g rad/s (eq. 3.9)"
+                % (self.torque_ref, self.speed_ref),
+                "coefficients": [float(c) for c in coefficients],
+                "excluded_placeholders_rpm_nm": excluded,
+                "excluded_above_envelope": int((quadrant & above & ~placeholder).sum()),
+            }
+
+    def efficiency(self, mode: str, torque: np.ndarray, speed: np.ndarray) -> np.ndarray:
+        return poly44_eval(self.coefficients[mode], np.abs(torque) / self.torque_ref, np.abs(speed) / self.speed_ref)
+
+    def max_torque(self, speed: np.ndarray) -> np.ndarray:
+        return np.interp(np.abs(speed), self.envelope_speeds, self.envelope_torques)
+
+
+_MAPS: dict[ElectricMachineParameters, MachineMap] = {}
 
 
 class ElectricMachine(Component):
     type_name = "electric_machine"
-    description = "Electric motor/generator: electrical power from shaft torque and speed"
+    description = "Electric motor/generator: electrical power from 4-4 polynomial efficiency fits"
     Parameters = ElectricMachineParameters
     ports = (
         Port("shaft", "rotational", "rotor shaft"),
         Port("terminal", "electrical", "DC terminal of machine and inverter"),
     )
 
+    @cached_property
+    def map(self) -> MachineMap:
+        if self.parameters not in _MAPS:
+            _MAPS[self.parameters] = MachineMap(self.parameters)
+        return _MAPS[self.parameters]
+
+    def efficiency(self, torque, speed):
+        """Efficiency at the corresponding point of the base machine, by quadrant."""
+        torque = np.asarray(torque, dtype=float) / self.scale
+        speed = np.asarray(speed, dtype=float)
+        motoring = torque * speed >= 0
+        return np.where(
+            motoring, self.map.efficiency("motoring", torque, speed), self.map.efficiency("generating", torque, speed)
+        )
+
     def electrical_power(self, torque, speed):
         """Power drawn from the terminal [W]: positive motoring, negative generating."""
-        mech = np.asarray(torque, dtype=float) * np.asarray(speed, dtype=float)
-        eta = self.parameters.efficiency
+        torque = np.asarray(torque, dtype=float)
+        mech = torque * np.asarray(speed, dtype=float)
+        eta = self.efficiency(torque, speed)
         return np.where(mech > 0, mech / eta, mech * eta)
 
     def equations(self, mode=None):
@@ -51,28 +146,30 @@ class ElectricMachine(Component):
             )
         ]
 
+    def max_torque(self, speed):
+        return self.scale * self.map.max_torque(speed)
+
     def controls(self):
         p = self.parameters
-        t = p.max_torque_nm * self.scale
+        peak = float(np.max(self.map.envelope_torques)) * self.scale
+        top = self.map.max_speed
         return [
-            Control("shaft.torque", priority=30, lower=-t, upper=t, points=21),
-            Control("shaft.speed", priority=31, lower=-p.max_speed_rad_s, upper=p.max_speed_rad_s, points=21),
+            Control("shaft.torque", priority=30, lower=-peak, upper=peak, points=p.torque_points),
+            Control("shaft.speed", priority=31, lower=-top, upper=top, points=p.speed_points),
         ]
 
     def limits(self):
-        p = self.parameters
-
-        def torque(t, w):
-            power_limited = p.max_power_kw * 1e3 * self.scale / np.maximum(np.abs(w), 1e-9)
-            return np.minimum(p.max_torque_nm * self.scale, power_limited) - np.abs(t)
-
         return [
-            Limit("torque", ("shaft.torque", "shaft.speed"), torque),
-            Limit("speed", ("shaft.speed",), lambda w: p.max_speed_rad_s - np.abs(w)),
+            Limit("torque", ("shaft.torque", "shaft.speed"), lambda t, w: self.max_torque(w) - np.abs(t),
+                  "continuous torque envelope"),
+            Limit("speed", ("shaft.speed",), lambda w: self.map.max_speed - np.abs(w), "speed rating"),
         ]
 
     def mass_kg(self) -> float:
         return self.parameters.mass_kg * self.scale
+
+    def fits(self):
+        return {f"efficiency_{mode}": dict(fit) for mode, fit in self.map.fit.items()}
 
 
 @hookimpl

@@ -1,58 +1,174 @@
-"""Internal combustion engine (thesis section 3.1.3).
+"""Internal combustion engine (thesis section 3.1.3) on a measured fuel map.
 
 One rotational port. Its torque and speed are the preferred control candidates after a gear
-(the thesis's driver list, eq. 4.23). The fuel rate is an explicit output of torque and speed;
-no fuel is burnt at zero torque.
+(the thesis's driver list, eq. 4.23). The fuel rate is an explicit output: bilinear
+interpolation of the fuel map (scipy), scaled so that BSFC is unchanged at corresponding
+points (``mdot'(tau, omega) = S * mdot(tau / S, omega)``). No fuel is burnt at zero torque
+(thesis). Full-load torque is the cubic fit of eq. 3.8, times ``S``.
+
+Optionally (``closed_throttle_drag: true``; default off, as in the thesis) the engine has two
+modes: ``fuelled`` (torque >= 0, fuelled idle costs fuel at zero torque) and ``unfuelled``
+(torque = the closed-throttle drag, -40 N*m in the source map, times ``S``; no fuel).
 """
 
 from __future__ import annotations
 
+from functools import cached_property
+
 import numpy as np
-from pydantic import Field
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+from scipy.interpolate import RegularGridInterpolator
 
 from ashev import Component, ComponentParameters, Control, Cost, Limit, Output, Port, hookimpl
 
+from .tables import RPM, Curve, check_grid, fit_quality
+
+
+class FuelMap(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    speeds_rpm: tuple[float, ...]
+    torques_nm: tuple[float, ...]
+    fuel_g_per_s: tuple[tuple[float, ...], ...]
+
+    @model_validator(mode="after")
+    def _shape(self):
+        check_grid(self.speeds_rpm, self.torques_nm, self.fuel_g_per_s, "fuel_map")
+        return self
+
 
 class EngineParameters(ComponentParameters):
-    max_power_kw: float = Field(gt=0)
-    max_torque_nm: float = Field(gt=0)
-    max_speed_rad_s: float = Field(gt=0)
-    bsfc_g_per_kwh: float = Field(gt=0, description="constant brake-specific fuel consumption")
-    lhv_kj_per_g: float = Field(42.6, gt=0)
+    fuel_map: FuelMap
+    full_load: Curve
+    closed_throttle_torque_nm: float = Field(le=0)
+    speed_factor: float = Field(1.0, gt=0, description="map speed axis scaling (ADVISOR style)")
+    torque_factor: float = Field(1.0, gt=0, description="map torque axis scaling (ADVISOR style)")
+    lhv_kj_per_g: float = Field(gt=0)
+    fuel_density_g_per_l: float = Field(gt=0)
     mass_kg: float = Field(ge=0)
+    closed_throttle_drag: bool = False
+    torque_points: int = Field(21, ge=2)
+    speed_points: int = Field(21, ge=2)
+
+
+class EngineMap:
+    """The scaled map of one catalogue entry (shared by its instances)."""
+
+    def __init__(self, p: EngineParameters):
+        speeds = np.asarray(p.fuel_map.speeds_rpm) * RPM * p.speed_factor
+        torques = np.asarray(p.fuel_map.torques_nm) * p.torque_factor
+        fuel = np.asarray(p.fuel_map.fuel_g_per_s) * p.speed_factor * p.torque_factor
+        full_speeds = np.asarray(p.full_load.speeds_rpm) * RPM * p.speed_factor
+        full_torques = np.asarray(p.full_load.torques_nm) * p.torque_factor
+        self.cubic = np.polyfit(full_speeds, full_torques, 3)  # eq. 3.8, speed in rad/s
+        self.full_load_fit = fit_quality(full_torques, np.polyval(self.cubic, full_speeds))
+        self.min_speed = float(speeds[0])
+        self.max_speed = float(speeds[-1])
+
+        # Cells above full load are fill values: replace them by each speed's line of fuel
+        # against torque through the valid cells (the map is linear in torque, Willans-like).
+        limit = np.interp(speeds, full_speeds, full_torques)
+        self.filled_cells = 0
+        idle = np.empty(len(speeds))
+        for row, speed_limit in enumerate(limit):
+            valid = torques <= speed_limit + 1e-9
+            slope, intercept = np.polyfit(torques[valid], fuel[row, valid], 1)
+            self.filled_cells += int((~valid).sum())
+            fuel[row, ~valid] = intercept + slope * torques[~valid]
+            idle[row] = intercept
+        zero_row = idle if p.closed_throttle_drag else np.zeros(len(speeds))
+        grid_torques = np.concatenate([[0.0], torques])
+        grid_fuel = np.column_stack([zero_row, fuel])
+        self.max_map_torque = float(grid_torques[-1])
+        self.interpolator = RegularGridInterpolator((speeds, grid_torques), grid_fuel, method="linear")
+        self.speeds, self.torques, self.fuel = speeds, grid_torques, grid_fuel
+
+    def fuel_rate(self, torque: np.ndarray, speed: np.ndarray) -> np.ndarray:
+        torque, speed = np.broadcast_arrays(np.asarray(torque, float), np.asarray(speed, float))
+        points = np.stack(
+            [np.clip(speed, self.min_speed, self.max_speed), np.clip(torque, 0.0, self.max_map_torque)], axis=-1
+        )
+        return self.interpolator(points.reshape(-1, 2)).reshape(torque.shape)
+
+    def full_load(self, speed: np.ndarray) -> np.ndarray:
+        speed = np.asarray(speed, dtype=float)
+        inside = (speed >= self.min_speed - 1e-9) & (speed <= self.max_speed + 1e-9)
+        return np.where(inside, np.maximum(np.polyval(self.cubic, speed), 0.0), 0.0)
+
+
+_MAPS: dict[EngineParameters, EngineMap] = {}
 
 
 class Engine(Component):
     type_name = "engine"
-    description = "Internal combustion engine: fuel rate from torque and speed"
+    description = "Internal combustion engine: fuel rate from an interpolated, scaled fuel map"
     Parameters = EngineParameters
     ports = (Port("shaft", "rotational", "crankshaft"),)
 
+    @cached_property
+    def map(self) -> EngineMap:
+        key = self.parameters
+        if key not in _MAPS:
+            _MAPS[key] = EngineMap(key)
+        return _MAPS[key]
+
+    @property
+    def modes(self):
+        return ("fuelled", "unfuelled") if self.parameters.closed_throttle_drag else ()
+
+    def drag_torque(self) -> float:
+        return self.parameters.closed_throttle_torque_nm * self.scale
+
+    def equations(self, mode=None):
+        if mode == "unfuelled":
+            return [self.var("shaft.torque") - self.param("scale") * self.param("closed_throttle_torque_nm")]
+        return []
+
     def fuel_rate(self, torque, speed):
-        """Fuel mass flow [g/s]; scaled as S * mdot(torque / S, speed)."""
-        power_w = np.maximum(torque, 0.0) * np.maximum(speed, 0.0)
-        return power_w * self.parameters.bsfc_g_per_kwh / 3.6e6
+        """Fuel mass flow [g/s]: ``S * mdot(torque / S, speed)``, zero unless fuelled."""
+        torque = np.asarray(torque, dtype=float)
+        speed = np.asarray(speed, dtype=float)
+        rate = self.scale * self.map.fuel_rate(torque / self.scale, speed)
+        if self.parameters.closed_throttle_drag:
+            fuelled = (torque >= 0) & (speed > 0)
+        else:
+            fuelled = (torque > 0) & (speed > 0)
+        return np.where(fuelled, rate, 0.0)
 
     def max_torque(self, speed):
-        p = self.parameters
-        power_limited = np.divide(p.max_power_kw * 1e3, np.maximum(np.abs(speed), 1e-9))
-        return self.scale * np.minimum(p.max_torque_nm, power_limited)
+        return self.scale * self.map.full_load(speed)
 
     def outputs(self):
         return [Output("fuel_rate", ("shaft.torque", "shaft.speed"), self.fuel_rate, "g/s", "fuel mass flow")]
 
     def controls(self):
         p = self.parameters
+        top = float(np.max(self.map.full_load(self.map.speeds))) * self.scale
         return [
-            Control("shaft.torque", priority=20, lower=0.0, upper=p.max_torque_nm * self.scale, points=21),
-            Control("shaft.speed", priority=21, lower=0.0, upper=p.max_speed_rad_s, points=21),
+            Control("shaft.torque", priority=20, lower=0.0, upper=top, points=p.torque_points),
+            Control("shaft.speed", priority=21, lower=0.0, upper=self.map.max_speed, points=p.speed_points),
         ]
 
     def limits(self):
-        p = self.parameters
+        lowest = self.drag_torque() if self.parameters.closed_throttle_drag else 0.0
+        tolerance = 1e-9 * max(1.0, abs(lowest))
+
+        def torque(t, w):
+            above = np.where(t > 0, self.max_torque(w) - t, 0.0)
+            # Negative torque only as the exact closed-throttle drag.
+            below = np.where(t < 0, -np.abs(t - lowest) + tolerance, 0.0)
+            return np.minimum(above, below)
+
+        drag = self.parameters.closed_throttle_drag
+
+        def speed(t, w):
+            fuelled = (t > 0) | ((t == 0) & (w > 0) & drag)
+            running = np.where(fuelled, w - self.map.min_speed, w)  # fuelled needs the idle speed
+            return np.minimum(running, self.map.max_speed - w)
+
         return [
-            Limit("torque", ("shaft.torque", "shaft.speed"), lambda t, w: np.minimum(t, self.max_torque(w) - t)),
-            Limit("speed", ("shaft.speed",), lambda w: np.minimum(w, p.max_speed_rad_s - w)),
+            Limit("torque", ("shaft.torque", "shaft.speed"), torque, "full-load torque; drag only unfuelled"),
+            Limit("speed", ("shaft.torque", "shaft.speed"), speed, "idle to maximum speed when running"),
         ]
 
     def costs(self):
@@ -60,6 +176,9 @@ class Engine(Component):
 
     def mass_kg(self) -> float:
         return self.parameters.mass_kg * self.scale
+
+    def fits(self):
+        return {"full_load_torque": {**self.map.full_load_fit, "form": "cubic in speed [rad/s] (eq. 3.8)"}}
 
 
 @hookimpl

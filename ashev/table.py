@@ -1,0 +1,217 @@
+"""The vehicle state lookup table (thesis section 6.1): every step x every control combination.
+
+For a model and a drive cycle: the exogenous drivers per step come from the components that
+declare them; every control takes the values of its grid; the model is evaluated over all
+steps x all combinations in one vectorised pass (in blocks of steps, to bound memory). Each
+entry is feasible when every component's limits hold and every variable is finite. Per entry
+the table keeps the stage costs and the inputs of the components' state transitions, which is
+all the dynamic programme needs.
+"""
+
+from __future__ import annotations
+
+import itertools
+import time
+from dataclasses import dataclass, field
+from typing import Any, Mapping
+
+import numpy as np
+
+from .component import Control
+from .errors import InputError
+from .model import OK, Model
+
+BLOCK_ENTRIES = 1 << 18  # entries (steps x combinations) evaluated at once
+
+
+@dataclass
+class GridSetting:
+    points: int | None = None
+    lower: float | None = None
+    upper: float | None = None
+
+
+def grid_settings(raw: Mapping[str, Any], model: Model, *, file: str | None = None) -> dict[str, GridSetting]:
+    """Validate ``controls:`` settings (``name: N`` or ``name: {points, lower, upper}``)."""
+    specs = model.control_specs()
+    settings = {}
+    for name, value in raw.items():
+        where = f"controls.{name}"
+        if name not in specs:
+            known = ", ".join(specs) or "none"
+            raise InputError(f"unknown control {name!r} (controls of this model: {known})", file=file, field=where)
+        if isinstance(value, bool):
+            raise InputError("expected a number of points or a mapping", file=file, field=where)
+        if isinstance(value, int):
+            value = {"points": value}
+        if not isinstance(value, Mapping) or set(value) - {"points", "lower", "upper"}:
+            raise InputError("expected a number of points or a mapping with points, lower, upper", file=file, field=where)
+        points = value.get("points")
+        if points is not None and (not isinstance(points, int) or isinstance(points, bool) or points < 1):
+            raise InputError("points must be a positive integer", file=file, field=f"{where}.points")
+        if specs[name].discrete and points is not None:
+            raise InputError("a discrete control takes all its choices; points cannot be set", file=file, field=where)
+        for bound in ("lower", "upper"):
+            if bound in value and not isinstance(value[bound], (int, float)):
+                raise InputError("must be a number", file=file, field=f"{where}.{bound}")
+        settings[name] = GridSetting(points, value.get("lower"), value.get("upper"))
+    return settings
+
+
+def _apply(spec: Control, setting: GridSetting | None) -> Control:
+    if setting is None:
+        return spec
+    changes: dict[str, Any] = {}
+    if setting.points is not None:
+        changes["points"] = setting.points
+    if setting.lower is not None:
+        changes["lower"] = float(setting.lower)
+    if setting.upper is not None:
+        changes["upper"] = float(setting.upper)
+    from dataclasses import replace
+
+    return replace(spec, **changes)
+
+
+@dataclass
+class LookupTable:
+    """Costs, feasibility and state inputs for every step x control combination.
+
+    Arrays are ``(steps, combinations)``; ``combinations[k]`` holds the grid index of each
+    control (in ``controls`` order) of combination ``k``.
+    """
+
+    model: Model
+    cycle: Any
+    controls: list[str]
+    specs: dict[str, Control]
+    combinations: np.ndarray
+    control_values: dict[str, np.ndarray]
+    exogenous: dict[str, np.ndarray]
+    feasible: np.ndarray
+    costs: dict[str, np.ndarray]
+    state_inputs: dict[str, dict[str, np.ndarray]]
+    dt_s: float
+    build_s: float = 0.0
+    limit_failures: dict[str, int] = field(default_factory=dict)
+
+    @property
+    def steps(self) -> int:
+        return self.feasible.shape[0]
+
+    @property
+    def n_combinations(self) -> int:
+        return self.feasible.shape[1]
+
+    @property
+    def feasible_fraction(self) -> float:
+        return float(self.feasible.mean()) if self.feasible.size else 0.0
+
+    def infeasible_steps(self) -> np.ndarray:
+        """Indices of the steps where no control combination is feasible."""
+        return np.flatnonzero(~self.feasible.any(axis=1))
+
+    def summary(self) -> dict[str, Any]:
+        return {
+            "topology": self.model.topology.name,
+            "cycle": getattr(self.cycle, "name", None),
+            "steps": self.steps,
+            "controls": self.n_combinations,
+            "control_grid": {name: int(len(self.specs[name].grid())) for name in self.controls},
+            "feasible_fraction": self.feasible_fraction,
+            "infeasible_steps": int(self.infeasible_steps().size),
+            "build_s": self.build_s,
+        }
+
+
+def exogenous_values(model: Model, cycle: Any) -> dict[str, np.ndarray]:
+    """The exogenous drivers per step, from the components that declare them."""
+    mass = model.topology.total_mass_kg()
+    values: dict[str, np.ndarray] = {}
+    for component in model.topology.instances.values():
+        if component.exogenous():
+            for local, array in component.compute_exogenous(cycle, mass).items():
+                values[component.dotted(local)] = np.asarray(array, dtype=float)
+    missing = [name for name in model.exogenous if name not in values]
+    if missing:
+        raise ValueError(f"no values for exogenous inputs {missing}")
+    return values
+
+
+def build_table(
+    model: Model,
+    cycle: Any,
+    grids: Mapping[str, GridSetting] | None = None,
+) -> LookupTable:
+    """Evaluate ``model`` over every step of ``cycle`` and every control combination."""
+    if model.status != OK:
+        raise ValueError(f"model of {model.topology.name!r} has status {model.status}")
+    start = time.perf_counter()
+    grids = dict(grids or {})
+    exogenous = exogenous_values(model, cycle)
+    steps = len(next(iter(exogenous.values())))
+    specs = {name: _apply(spec, grids.get(name)) for name, spec in model.control_specs().items()}
+    controls = list(model.controls)
+    axes = [specs[name].grid() for name in controls]
+    index_axes = [np.arange(len(a)) for a in axes]
+    combinations = np.array(list(itertools.product(*index_axes)), dtype=np.int32).reshape(-1, len(controls))
+    n_comb = combinations.shape[0]
+
+    # Control values: (1, C) when they do not depend on the step, else (steps, C).
+    control_values = {}
+    for j, name in enumerate(controls):
+        instance = name.split(".", 1)[0]
+        context = model.control_context(instance, {k: v[:, None] for k, v in exogenous.items()})
+        u = axes[j][combinations[:, j]][None, :]
+        value = np.asarray(specs[name].to_value(u, context), dtype=float)
+        control_values[name] = np.atleast_2d(value)
+
+    components = list(model.topology.instances.values())
+    limits = [(c, limit) for c in components for limit in c.limits()]
+    costs_spec = [(c, cost) for c in components for cost in c.costs()]
+    states = [(c, state) for c in components for state in c.states()]
+
+    feasible = np.empty((steps, n_comb), dtype=bool)
+    costs = {c.dotted(cost.name): np.empty((steps, n_comb)) for c, cost in costs_spec}
+    state_inputs = {
+        c.dotted(state.name): {c.dotted(i): np.empty((steps, n_comb)) for i in state.inputs} for c, state in states
+    }
+    failures = {c.dotted(limit.name): 0 for c, limit in limits}
+    block = max(1, BLOCK_ENTRIES // max(n_comb, 1))
+    for lo in range(0, steps, block):
+        hi = min(steps, lo + block)
+        values = {name: exogenous[name][lo:hi, None] for name in model.exogenous}
+        for name, array in control_values.items():
+            values[name] = array if array.shape[0] == 1 else array[lo:hi]
+        with np.errstate(all="ignore"):
+            out = model.evaluate(values)
+            ok = np.ones((hi - lo, n_comb), dtype=bool)
+            for name in model.variables:
+                ok &= np.isfinite(out[name])
+            for component, limit in limits:
+                margin = limit.margin(*(out[component.dotted(i)] for i in limit.inputs))
+                passed = np.asarray(margin) >= 0
+                failures[component.dotted(limit.name)] += int((ok & ~passed).sum())
+                ok &= passed
+        feasible[lo:hi] = ok
+        for component, cost in costs_spec:
+            costs[component.dotted(cost.name)][lo:hi] = out[component.dotted(cost.rate)] * cycle.dt_s
+        for component, state in states:
+            for i in state.inputs:
+                state_inputs[component.dotted(state.name)][component.dotted(i)][lo:hi] = out[component.dotted(i)]
+
+    return LookupTable(
+        model=model,
+        cycle=cycle,
+        controls=controls,
+        specs=specs,
+        combinations=combinations,
+        control_values=control_values,
+        exogenous=exogenous,
+        feasible=feasible,
+        costs=costs,
+        state_inputs=state_inputs,
+        dt_s=float(cycle.dt_s),
+        build_s=time.perf_counter() - start,
+        limit_failures=failures,
+    )
