@@ -64,6 +64,53 @@ def equations_command(topology: str, as_json: bool) -> None:
         click.echo(format_equations(report))
 
 
+@cli.command("components")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+def components_command(as_json: bool) -> None:
+    """List the catalogue: name, type, mass and the quality of every fitted map."""
+    from .report import components_report
+
+    rows = components_report()
+    if as_json:
+        _emit_json({"components": rows})
+        return
+    width = max((len(r["name"]) for r in rows), default=4)
+    for row in rows:
+        fits = ", ".join(
+            f"{name}: R2={fit['r2']:.4f} max|err|={fit['max_abs_error']:.4g}" for name, fit in row["fit"].items()
+        )
+        click.echo(f"{row['name']:<{width}}  {row['type']:<20} {row['mass_kg']:>9.2f} kg  {fits}")
+
+
+@cli.command("cycles")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+def cycles_command(as_json: bool) -> None:
+    """List the drive cycles: duration, distance and top speed."""
+    from .cycles import format_cycles, list_cycles
+
+    rows = list_cycles()
+    if as_json:
+        _emit_json({"cycles": rows})
+    else:
+        click.echo(format_cycles(rows))
+
+
+@cli.command("table")
+@click.argument("topology")
+@click.option("--cycle", "cycle_name", required=True, help="Cycle name or file.")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+def table_command(topology: str, cycle_name: str, as_json: bool) -> None:
+    """Build the vehicle state lookup table of TOPOLOGY over a cycle and summarise it."""
+    from .report import table_report
+
+    summary = table_report(topology, cycle_name)
+    if as_json:
+        _emit_json(summary)
+        return
+    for key, value in summary.items():
+        click.echo(f"{key}: {value}")
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point: run the CLI, turning input errors into one line and exit status 2."""
     try:

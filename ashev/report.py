@@ -103,3 +103,44 @@ def format_equations(report: dict[str, Any]) -> str:
     if report["parameters"]:
         out.append("runtime parameters: " + ", ".join(f"{k}={v:g}" for k, v in report["parameters"].items()))
     return "\n".join(out)
+
+
+def components_report() -> list[dict[str, Any]]:
+    """Every catalogue entry with its type, mass at scale 1 and the quality of its fits."""
+    from .catalogue import build_component, load_catalogue
+    from .plugins import default_registry
+
+    registry = default_registry()
+    catalogue = load_catalogue(registry)
+    rows = []
+    for name in catalogue.names():
+        entry = catalogue[name]
+        component = build_component(entry, registry, "entry")
+        fits = {
+            fit_name: {k: v for k, v in fit.items() if k in ("r2", "max_abs_error", "points", "form")}
+            for fit_name, fit in component.fits().items()
+        }
+        rows.append({
+            "name": name,
+            "type": entry.type,
+            "mass_kg": component.mass_kg(),
+            "fit": fits,
+            "description": entry.description,
+            "file": str(entry.path),
+        })
+    return rows
+
+
+def table_report(topology_path: str, cycle_name: str) -> dict[str, Any]:
+    """Build the lookup table and summarise it (``ashev table``)."""
+    from .cycles import load_cycle
+    from .table import build_table, grid_settings
+
+    topology = load_topology(topology_path)
+    cycle = load_cycle(cycle_name)
+    model = assemble(topology)
+    if model.status != OK:
+        return {"topology": topology.name, "cycle": cycle.name, "status": model.status}
+    grids = grid_settings(topology.spec.controls if topology.spec else {}, model, file=topology.source)
+    table = build_table(model, cycle, grids)
+    return {"status": model.status, **table.summary()}

@@ -94,6 +94,8 @@ class MachineMap:
                 "excluded_above_envelope": int((quadrant & above & ~placeholder).sum()),
             }
 
+        self.symmetric = bool(np.array_equal(self.coefficients["motoring"], self.coefficients["generating"]))
+
     def efficiency(self, mode: str, torque: np.ndarray, speed: np.ndarray) -> np.ndarray:
         return poly44_eval(self.coefficients[mode], np.abs(torque) / self.torque_ref, np.abs(speed) / self.speed_ref)
 
@@ -121,12 +123,14 @@ class ElectricMachine(Component):
 
     def efficiency(self, torque, speed):
         """Efficiency at the corresponding point of the base machine, by quadrant."""
-        torque = np.asarray(torque, dtype=float) / self.scale
-        speed = np.asarray(speed, dtype=float)
+        torque, speed = np.broadcast_arrays(np.asarray(torque, dtype=float) / self.scale, np.asarray(speed, dtype=float))
+        if self.map.symmetric:  # one fit serves both quadrants
+            return self.map.efficiency("motoring", torque, speed)
         motoring = torque * speed >= 0
-        return np.where(
-            motoring, self.map.efficiency("motoring", torque, speed), self.map.efficiency("generating", torque, speed)
-        )
+        eta = np.empty(torque.shape)
+        eta[motoring] = self.map.efficiency("motoring", torque[motoring], speed[motoring])
+        eta[~motoring] = self.map.efficiency("generating", torque[~motoring], speed[~motoring])
+        return eta
 
     def electrical_power(self, torque, speed):
         """Power drawn from the terminal [W]: positive motoring, negative generating."""

@@ -52,20 +52,19 @@ def poly44_terms(x: np.ndarray, y: np.ndarray) -> np.ndarray:
     return np.stack([x**i * y ** (d - i) for d in range(5) for i in range(d, -1, -1)], axis=-1)
 
 
-def _powers(v: np.ndarray) -> list:
-    squared = v * v
-    return [1.0, v, squared, squared * v, squared * squared]
-
-
 def poly44_eval(coefficients: np.ndarray, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-    """Evaluate the 4-4 polynomial, reusing the powers of x and y."""
+    """Evaluate the 4-4 polynomial: inner sums in powers of y, Horner in x."""
     x = np.asarray(x, dtype=float)
     y = np.asarray(y, dtype=float)
-    xp, yp = _powers(x), _powers(y)
-    result = np.full(np.broadcast_shapes(x.shape, y.shape), float(coefficients[0]))
-    k = 1
-    for d in range(1, 5):
-        for i in range(d, -1, -1):
-            result += coefficients[k] * (xp[i] * yp[d - i])
-            k += 1
+    c = np.asarray(coefficients, dtype=float)
+    y2 = y * y
+    powers = (None, y, y2, y2 * y, y2 * y2)
+    # Coefficient of x**i * y**j sits at index k(i, j) of the eq. 3.9 ordering.
+    index = {(i, d - i): k for k, (d, i) in enumerate((d, i) for d in range(5) for i in range(d, -1, -1))}
+    result = None
+    for i in range(4, -1, -1):
+        inner = np.full(np.broadcast_shapes(x.shape, y.shape), c[index[(i, 0)]])
+        for j in range(1, 5 - i):
+            inner += c[index[(i, j)]] * powers[j]
+        result = inner if result is None else inner + x * result
     return result

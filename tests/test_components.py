@@ -1,0 +1,195 @@
+"""The standard components against hand-computed values, fits and scaling (Table 3.1)."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+import ashev
+from ashev.catalogue import build_component, load_catalogue
+from ashev.cli import main
+from ashev.plugins import default_registry
+from ashev_std.tables import RPM, poly44_terms
+
+
+def entry(name, scale=1.0, **overrides):
+    registry = default_registry()
+    return build_component(load_catalogue(registry)[name], registry, "x", scale=scale, overrides=overrides)
+
+
+def machines():
+    catalogue = load_catalogue(default_registry())
+    return [n for n in catalogue.names() if catalogue[n].type == "electric_machine"]
+
+
+# -- engine ------------------------------------------------------------------------------
+def test_engine_fuel_rate_at_a_map_cell_and_between_cells():
+    engine = entry("engine_57kw")
+    # Source cell 2000 rpm, 50.9856 N m: 0.7466 g/s. Scaled (speed x1.25, torque x1.0676,
+    # fuel x1.25*1.0676) it sits at 2500 rpm, 54.4322 N m.
+    speed, torque = 2000 * 1.25 * RPM, 50.9856 * 1.0676
+    assert float(engine.fuel_rate(torque, speed)) == pytest.approx(0.7466 * 1.25 * 1.0676, rel=1e-9)
+    # Halfway between 2000 and 2250 rpm and between the 50.99 and 59.53 N m columns: bilinear.
+    cells = np.array([[0.7466, 0.8408], [0.8371, 0.9430]]) * 1.25 * 1.0676
+    mid_speed = 2125 * 1.25 * RPM
+    mid_torque = (50.9856 + 59.5284) / 2 * 1.0676
+    assert float(engine.fuel_rate(mid_torque, mid_speed)) == pytest.approx(cells.mean(), rel=1e-9)
+
+
+def test_engine_burns_nothing_at_zero_torque_and_scales():
+    engine = entry("engine_57kw")
+    big = entry("engine_57kw", scale=1.5)
+    speed = np.array([200.0, 300.0, 400.0])
+    assert np.all(engine.fuel_rate(0.0, speed) == 0)
+    assert np.allclose(big.fuel_rate(1.5 * 60.0, speed), 1.5 * engine.fuel_rate(60.0, speed))  # S * mdot(tau/S)
+    assert np.allclose(big.max_torque(speed), 1.5 * engine.max_torque(speed))
+    assert big.mass_kg() == pytest.approx(1.5 * 34.0)
+
+
+def test_engine_full_load_is_the_cubic_of_eq_3_8_and_reaches_57_kw():
+    engine = entry("engine_57kw")
+    fit = engine.fits()["full_load_torque"]
+    assert fit["r2"] > 0.99
+    speeds = np.linspace(engine.map.min_speed, engine.map.max_speed, 400)
+    assert np.max(speeds * engine.max_torque(speeds)) == pytest.approx(57_000, rel=0.01)
+    assert float(engine.max_torque(engine.map.min_speed * 0.5)) == 0.0  # no fuelled operation below idle
+
+
+def test_engine_minimum_bsfc_is_that_of_the_source_map():
+    engine = entry("engine_57kw")
+    t, w = np.meshgrid(np.linspace(10, 110, 101), np.linspace(engine.map.min_speed, engine.map.max_speed, 101))
+    inside = t <= engine.max_torque(w)
+    bsfc = engine.fuel_rate(t, w) / (t * w / 3.6e6)
+    # Source: about 226 g/kWh on its cells; at the full-load edge the map's torque lines are
+    # extended, which may gain a few percent.
+    assert 210 < bsfc[inside].min() < 230
+
+
+def test_closed_throttle_drag_is_an_unfuelled_mode():
+    plain = entry("engine_57kw")
+    assert plain.modes == ()
+    drag = entry("engine_57kw", scale=2.0, closed_throttle_drag=True)
+    assert drag.modes == ("fuelled", "unfuelled")
+    assert drag.drag_torque() == pytest.approx(-80.0)
+    assert float(drag.fuel_rate(-80.0, 300.0)) == 0.0
+    assert float(drag.fuel_rate(0.0, 300.0)) > 0.0  # fuelled idle costs fuel
+    assert float(plain.fuel_rate(0.0, 300.0)) == 0.0
+
+
+# -- electric machines -------------------------------------------------------------------
+@pytest.mark.parametrize("name", machines())
+def test_fit_rule(name):
+    machine = entry(name)
+    fits = machine.fits()
+    assert set(fits) == {"efficiency_motoring", "efficiency_generating"}
+    for fit in fits.values():
+        assert fit["r2"] >= 0.98 and fit["max_abs_error"] <= 0.03
+        assert fit["excluded_placeholders_rpm_nm"], "placeholder cells are listed"
+
+
+@pytest.mark.parametrize("name", machines())
+def test_efficiency_stays_inside_0_1_over_the_whole_envelope(name):
+    machine = entry(name)
+    speeds = np.linspace(-machine.map.max_speed, machine.map.max_speed, 200)
+    fractions = np.linspace(-1, 1, 200)
+    w = np.broadcast_to(speeds[None, :], (200, 200))
+    t = fractions[:, None] * machine.max_torque(speeds)[None, :]
+    eta = machine.efficiency(t, w)
+    assert np.all((eta > 0) & (eta < 1)), (eta.min(), eta.max())
+
+
+def test_motor_power_in_both_quadrants_costs_energy():
+    motor = entry("motor_50kw")
+    speed = 300.0  # rad/s, inside the map
+    torque = 150.0
+    fit = motor.fits()["efficiency_motoring"]
+    x, y = torque / motor.map.torque_ref, speed / motor.map.speed_ref
+    eta = float(poly44_terms(x, y) @ np.array(fit["coefficients"]))  # eq. 3.9 by hand
+    motoring = float(motor.electrical_power(torque, speed))
+    generating = float(motor.electrical_power(-torque, speed))
+    assert motoring == pytest.approx(torque * speed / eta)
+    assert generating == pytest.approx(-torque * speed * eta)
+    assert motoring - torque * speed >= 0  # loss >= 0 motoring
+    assert generating - (-torque * speed) >= 0  # returns less than it receives
+
+
+def test_machine_scaling_keeps_efficiency_at_corresponding_points():
+    small, big = entry("motor_50kw"), entry("motor_50kw", scale=2.0)
+    t, w = np.array([50.0, -120.0, 300.0]), np.array([100.0, 250.0, -400.0])
+    assert np.allclose(big.electrical_power(2 * t, w), 2 * small.electrical_power(t, w))
+    assert np.allclose(big.max_torque(w), 2 * small.max_torque(w))
+    assert big.mass_kg() == pytest.approx(2 * 86.76)
+    # 50 kW from 1194 rpm, 400 N m below it: the scaled envelope of the 30 kW map.
+    assert float(small.max_torque(50 * RPM)) == pytest.approx(400.0, rel=1e-3)
+    assert float(small.max_torque(3000 * RPM) * 3000 * RPM) == pytest.approx(50_000, rel=0.01)
+
+
+# -- battery -----------------------------------------------------------------------------
+def test_battery_current_on_discharge_and_charge():
+    bat = entry("battery_nimh_6_5ah")
+    voc, r_dis, r_chg = 28 * 7.7294, 28 * 0.0269, 28 * 0.0198  # SOC 0.6, from the module table
+    p_cell = 10_000 / 0.95  # 10 kW delivered to the bus: the inverter divides
+    expected = (voc - math.sqrt(voc**2 - 4 * r_dis * p_cell)) / (2 * r_dis)
+    assert float(bat.cell_current(10_000.0, 0.6)) == pytest.approx(expected, rel=1e-12)
+    p_cell = -10_000 * 0.95  # 10 kW charging: the inverter multiplies
+    expected = (voc - math.sqrt(voc**2 - 4 * r_chg * p_cell)) / (2 * r_chg)
+    assert float(bat.cell_current(-10_000.0, 0.6)) == pytest.approx(expected, rel=1e-12)
+    assert expected < 0
+
+
+def test_battery_soc_update_and_limits():
+    bat = entry("battery_nimh_6_5ah")
+    current = float(bat.cell_current(5_000.0, 0.6))
+    assert float(bat.soc_change(0.6, 1.0, 5_000.0)) == pytest.approx(0.6 - current / (3600 * 6.5))
+    charging = float(bat.cell_current(-5_000.0, 0.6))
+    assert float(bat.soc_change(0.6, 1.0, -5_000.0)) == pytest.approx(0.6 - 0.905 * charging / (3600 * 6.5))
+    discharge, charge = bat.power_limits(0.6)
+    n = 28
+    voc, r_dis, r_chg = n * 7.7294, n * 0.0269, n * 0.0198
+    assert float(discharge) == pytest.approx(6.0 * n * (voc - 6.0 * n) / r_dis * 0.95)
+    assert float(charge) == pytest.approx(9.0 * n * (9.0 * n - voc) / r_chg / 0.95)
+    assert np.isnan(bat.soc_change(0.6, 1.0, float(discharge) * 1.01))
+
+
+def test_battery_scaling():
+    small, big = entry("battery_nimh_6_5ah"), entry("battery_nimh_6_5ah", scale=2.0)
+    assert big.capacity_ah() == pytest.approx(13.0) and big.mass_kg() == pytest.approx(71.4)
+    assert float(big.resistance(0.5, False)) == pytest.approx(float(small.resistance(0.5, False)) / 2)
+    assert np.allclose(big.power_limits(0.5), 2 * np.array(small.power_limits(0.5)))
+    assert float(big.ocv(0.5)) == pytest.approx(float(small.ocv(0.5)))
+
+
+# -- transmissions -----------------------------------------------------------------------
+def test_gearbox_ratios_scale_at_constant_mass():
+    gearbox = entry("gearbox_5speed", scale=1.5)
+    assert gearbox.gear_ratios() == pytest.approx(tuple(1.5 * r for r in (3.32, 2, 1.36, 1.01, 0.82)))
+    assert gearbox.mass_kg() == 75.0
+    assert entry("planetary_78_30", scale=2.0).mass_kg() == 40.0  # planetary: not scaled
+
+
+# -- catalogue listing -------------------------------------------------------------------
+def test_components_command_lists_masses_and_fits(capsys):
+    assert main(["components", "--json"]) == 0
+    rows = {row["name"]: row for row in json.loads(capsys.readouterr().out)["components"]}
+    masses = {"engine_57kw": 34.0, "motor_50kw": 86.76, "generator_30kw": 25.0, "battery_nimh_6_5ah": 35.7,
+              "gearbox_5speed": 75.0, "planetary_78_30": 40.0}
+    for name, mass in masses.items():
+        assert rows[name]["mass_kg"] == pytest.approx(mass)
+    for name in machines():
+        assert set(rows[name]["fit"]) == {"efficiency_motoring", "efficiency_generating"}
+        for fit in rows[name]["fit"].values():
+            assert {"r2", "max_abs_error"} <= set(fit)
+    assert "r2" in rows["engine_57kw"]["fit"]["full_load_torque"]
+
+
+def test_every_catalogue_entry_cites_its_sources():
+    catalogue = load_catalogue(default_registry())
+    for name in catalogue.names():
+        assert catalogue[name].sources, f"{name} has no sources"
+
+
+def test_baseline_vehicle_mass_is_1400_kg():
+    assert ashev.load_topology("powersplit").total_mass_kg() == pytest.approx(1400.0)
