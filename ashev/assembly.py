@@ -14,16 +14,17 @@ re-scaling a component or changing a runtime parameter reuses it.
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Sequence
 
 import sympy
 
 from .component import Component, symbol_name
+from .domains import DOMAINS
 from .graph import DomainGraph
 from .model import Model, ModeSolution
 from .structure import Equation, Jacobian, SolveError, choose_drivers, solve_blocks
-from .topology import Topology
+from .topology import PortRef, Topology
 
 
 @dataclass
@@ -51,16 +52,35 @@ def _port_symbols(topology: Topology):
 
 def node_parameter(node) -> str:
     """Dotted name of a node's fixed across value (``bus.voltage``)."""
-    from .domains import DOMAINS
-
     return f"{node.name}.{DOMAINS[node.domain].across}"
 
 
-def interconnection(topology: Topology) -> tuple[dict[str, DomainGraph], list[Equation], dict[str, float]]:
-    """Graphs, interconnection and fixed-node equations, and the node parameters' values."""
+def load_edge(node) -> PortRef:
+    """The edge of a node's constant power load (``bus.load``), a port of no component."""
+    return PortRef(node.name, "load")
+
+
+def interconnection(topology: Topology):
+    """Graphs, interconnection and node equations, node parameters' values, node variables."""
     through, across = _port_symbols(topology)
-    graphs, equations, values = {}, [], {}
+    graphs, equations, values, variables = {}, [], {}, []
     for domain, nodes in topology.nodes.items():
+        info = DOMAINS[domain]
+        loaded = []
+        for node in nodes:
+            if node.load_w is None:
+                loaded.append(node)
+                continue
+            # A constant power sink on the node: an extra edge with through * across = -load.
+            edge = load_edge(node)
+            t, a = (sympy.Symbol(symbol_name(f"{edge.dotted}.{q}")) for q in (info.through, info.across))
+            through[edge.dotted], across[edge.dotted] = t, a
+            load = sympy.Symbol(symbol_name(f"{node.name}.load_w"))
+            equations.append(Equation(t * a + load, f"node {node.name} load"))
+            values[f"{node.name}.load_w"] = node.load_w
+            variables += [t, a]
+            loaded.append(replace(node, ports=[*node.ports, edge]))
+        nodes = loaded
         graph = DomainGraph.from_nodes(domain, nodes)
         graphs[domain] = graph
         cutsets, circuits = graph.interconnection_equations(through, across)
@@ -72,7 +92,7 @@ def interconnection(topology: Topology) -> tuple[dict[str, DomainGraph], list[Eq
                 symbol = sympy.Symbol(symbol_name(name))
                 equations.append(Equation(across[node.ports[0].dotted] - symbol, f"node {node.name}"))
                 values[name] = node.across_value
-    return graphs, equations, values
+    return graphs, equations, values, variables
 
 
 def _ranked_candidates(components: Sequence[Component]) -> tuple[list[sympy.Symbol], list[sympy.Symbol]]:
@@ -88,10 +108,12 @@ def _ranked_candidates(components: Sequence[Component]) -> tuple[list[sympy.Symb
     return required, [symbol for _, symbol in ranked]
 
 
-def system_equations(topology: Topology, base: list[Equation], modes: dict[str, str]) -> SystemEquations:
+def system_equations(
+    topology: Topology, base: list[Equation], modes: dict[str, str], node_variables: Sequence[sympy.Symbol] = ()
+) -> SystemEquations:
     components = list(topology.instances.values())
     equations = list(base)
-    variables: list[sympy.Symbol] = []
+    variables: list[sympy.Symbol] = list(node_variables)
     exogenous: list[sympy.Symbol] = []
     functions: dict[str, tuple[Component, str]] = {}
     for component in components:
@@ -166,7 +188,7 @@ def assemble(topology: Topology) -> Model:
     >>> model.status, len(model.drivers)
     ('ok', 5)
     """
-    graphs, base, node_values = interconnection(topology)
+    graphs, base, node_values, node_variables = interconnection(topology)
     moded = [c for c in topology.instances.values() if c.modes]
     parameter_values = dict(node_values)
     for component in topology.instances.values():
@@ -174,7 +196,7 @@ def assemble(topology: Topology) -> Model:
     solutions: dict[tuple[str, ...], ModeSolution] = {}
     for combo in itertools.product(*(c.modes for c in moded)):
         modes = {c.name: mode for c, mode in zip(moded, combo)}
-        solutions[combo] = solve_system(system_equations(topology, base, modes))
+        solutions[combo] = solve_system(system_equations(topology, base, modes, node_variables))
     mode_controls = [c.dotted("mode") for c in moded]
     return Model(topology, graphs, solutions, mode_controls, parameter_values)
 

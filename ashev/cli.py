@@ -111,6 +111,73 @@ def table_command(topology: str, cycle_name: str, as_json: bool) -> None:
         click.echo(f"{key}: {value}")
 
 
+def _grid_option(values: tuple[str, ...]) -> dict[str, int]:
+    grid = {}
+    for item in values:
+        name, sep, points = item.partition("=")
+        if not sep or not points.strip().isdigit():
+            raise InputError(f"expected STATE=N, e.g. bat.soc=2001, got {item!r}", field="--grid")
+        grid[name.strip()] = int(points)
+    return grid
+
+
+@cli.command("run")
+@click.argument("topology")
+@click.option("--cycle", "cycle_name", default=None, help="Cycle name or file (default: the topology's, else hwfet).")
+@click.option("--grid", "grid", multiple=True, metavar="STATE=N", help="Grid points of a state, e.g. bat.soc=2001.")
+@click.option("--controls", "controls", default=None, type=click.Path(), help="Replay this control sequence (CSV).")
+@click.option("--json", "json_out", default=None, type=click.Path(), help="Write the result as JSON ('-': stdout).")
+@click.option("--csv", "csv_out", default=None, type=click.Path(), help="Write the time series as CSV.")
+@click.option("--plot", "plot_dir", default=None, type=click.Path(), help="Write PNG plots into this directory.")
+@click.option("--accessory-w", "accessory_w", default=None, type=float, help="Constant accessory load on the bus [W].")
+@click.option("--variant", default=None, help="Alternative state transition, e.g. 'nominal' (thesis: fixed voltage).")
+def run_command(topology, cycle_name, grid, controls, json_out, csv_out, plot_dir, accessory_w, variant) -> None:
+    """Optimal energy management of TOPOLOGY over a cycle by dynamic programming."""
+    from .run import run
+
+    result = run(
+        topology, cycle_name, grid=_grid_option(grid), controls=controls, accessory_w=accessory_w,
+        variant=variant, progress=sys.stderr.isatty(),
+    )
+    if json_out == "-":
+        _emit_json(result.to_json())
+    else:
+        click.echo(result.summary())
+        if json_out:
+            with open(json_out, "w", encoding="utf-8") as handle:
+                json.dump(result.to_json(), handle, indent=2)
+    if csv_out:
+        result.write_csv(csv_out)
+    if plot_dir:
+        from .plots import write_plots
+
+        for path in write_plots(result, plot_dir):
+            click.echo(f"wrote {path}", err=True)
+
+
+@cli.command("ecms")
+@click.argument("topology")
+@click.option("--cycle", "cycle_name", default=None, help="Cycle name or file (default: the topology's, else hwfet).")
+@click.option("--out", "out", required=True, type=click.Path(), help="Control sequence to write (CSV).")
+def ecms_command(topology: str, cycle_name: str | None, out: str) -> None:
+    """Write the controls of the equivalent-consumption rule (replay with ashev run --controls)."""
+    from .assembly import assemble
+    from .run import dp_options, resolve_cycle
+    from .strategies import controls_from_combinations, ecms, write_controls
+    from .table import build_table, grid_settings
+    from .topology import load_topology
+
+    topo = load_topology(topology)
+    cycle = resolve_cycle(topo, cycle_name)
+    model = assemble(topo)
+    if model.status != "ok":
+        raise InputError(f"the topology has status {model.status}", file=topo.source)
+    table = build_table(model, cycle, grid_settings(topo.spec.controls if topo.spec else {}, model, file=topo.source))
+    combos, final, factor = ecms(table, dp_options(topo))
+    write_controls(out, cycle.time_s, controls_from_combinations(table, combos))
+    click.echo(f"wrote {out}: equivalence factor {factor:.4f}, final state {final:.5f}")
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point: run the CLI, turning input errors into one line and exit status 2."""
     try:

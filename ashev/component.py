@@ -160,30 +160,50 @@ class Limit:
 class State:
     """A dynamic state the component owns (state of charge, a gear when shifts are limited).
 
-    ``transition(state, dt_s, *inputs)`` gives the next state. ``lower``/``upper`` bound it;
-    ``initial`` and ``target`` are the defaults of a charge-sustaining problem (``target`` is
-    ``None`` for a free final state).
+    ``transition(state, dt_s, *inputs)`` gives the next state from numpy arrays that
+    broadcast (the dynamic programme calls it with states as a column and inputs as a row),
+    NaN where the step is infeasible from that state (a power limit at this state of charge).
+    ``lower``/``upper`` bound it; ``initial`` and ``target`` are the defaults of a
+    charge-sustaining problem (``None``: free).
+
+    ``choices`` makes the state discrete (its values; the transition returns one of them).
+    ``variants`` are alternative transitions selectable by name (the thesis's fixed-voltage
+    battery). ``energy_j_per_unit`` is the energy a unit change of the state stores, used to
+    price a missed target in fuel (thesis eq. 6.2).
     """
 
     name: str
     unit: str
     lower: float
     upper: float
-    initial: float
+    initial: float | None
     target: float | None
     inputs: tuple[str, ...]
     transition: Callable[..., np.ndarray]
     description: str = ""
+    choices: tuple[float, ...] | None = None
+    variants: Mapping[str, Callable[..., np.ndarray]] = field(default_factory=dict)
+    energy_j_per_unit: float | None = None
+
+    @property
+    def discrete(self) -> bool:
+        return self.choices is not None
 
 
 @dataclass(frozen=True)
 class Cost:
-    """A stage cost: the time integral of the output ``rate`` (per second), in ``unit``."""
+    """A stage cost: the time integral of the output ``rate`` (per second), in ``unit``.
+
+    ``energy_j_per_unit`` (a fuel's lower heating value) and ``litres_per_unit`` (its inverse
+    density) let results report equivalent energy and volume per distance.
+    """
 
     name: str
     unit: str
     rate: str
     description: str = ""
+    energy_j_per_unit: float | None = None
+    litres_per_unit: float | None = None
 
 
 class ComponentParameters(BaseModel):

@@ -50,3 +50,13 @@ def ashev_topology_dirs() -> Sequence[Path]:
 
     Receives nothing. Returns a sequence of directories; results of all plugins are collected.
     """
+
+
+@hookspec
+def ashev_component_plots(component: "Component", series: dict, directory: Path) -> Sequence[Path]:
+    """Plots of one component along a run (an engine map with its operating points).
+
+    Receives a component instance, the run's time series (variable name -> array, one value
+    per step) and the directory to write into. Returns the files written, or an empty
+    sequence for components the plugin does not own; results of all plugins are collected.
+    """

@@ -76,6 +76,7 @@ class Node:
     domain: str
     ports: list[PortRef]
     across_value: float | None = None  # fixed across value (a bus voltage), if any
+    load_w: float | None = None  # constant power drawn at the node (an accessory load), if any
 
 
 @dataclass
@@ -199,7 +200,7 @@ def _resolve_nodes(spec: TopologySpec, instances: dict[str, Component], file: st
         for index, raw in enumerate(raw_nodes):
             where = f"nodes.{domain_name}[{index}]"
             default_name = f"{domain_name}_{index + 1}"
-            name, port_names, across = _node_fields(raw, domain.across_field, default_name, file, where)
+            name, port_names, across, load = _node_fields(raw, domain.across_field, default_name, file, where)
             refs = []
             for port_name in port_names:
                 ref = _port_ref(port_name, domain_name, instances, file, where)
@@ -214,7 +215,7 @@ def _resolve_nodes(spec: TopologySpec, instances: dict[str, Component], file: st
                 )
             if across is None:
                 across = _nominal_across(refs, instances, file, where, domain.across_field)
-            resolved.append(Node(name=name, domain=domain_name, ports=refs, across_value=across))
+            resolved.append(Node(name=name, domain=domain_name, ports=refs, across_value=across, load_w=load))
         names = [node.name for node in resolved]
         duplicates = {n for n in names if names.count(n) > 1}
         if duplicates:
@@ -231,12 +232,12 @@ def _resolve_nodes(spec: TopologySpec, instances: dict[str, Component], file: st
 
 def _node_fields(raw: Any, across_field: str, default_name: str, file: str | None, where: str):
     if isinstance(raw, list):
-        return default_name, raw, None
+        return default_name, raw, None, None
     if isinstance(raw, Mapping):
-        unknown = set(raw) - {"name", "ports", across_field}
+        unknown = set(raw) - {"name", "ports", across_field, "load_w"}
         if unknown:
             raise InputError(
-                f"unknown key {sorted(unknown)[0]!r} (a node has 'ports', 'name' and '{across_field}')",
+                f"unknown key {sorted(unknown)[0]!r} (a node has 'ports', 'name', '{across_field}' and 'load_w')",
                 file=file, field=where,
             )
         if "ports" not in raw or not isinstance(raw["ports"], list):
@@ -244,10 +245,13 @@ def _node_fields(raw: Any, across_field: str, default_name: str, file: str | Non
         name = raw.get("name", default_name)
         if not isinstance(name, str) or not NAME_PATTERN.match(name):
             raise InputError("node names are lower-case words joined by single underscores", file=file, field=f"{where}.name")
-        across = raw.get(across_field)
-        if across is not None and (isinstance(across, bool) or not isinstance(across, (int, float))):
-            raise InputError("must be a number", file=file, field=f"{where}.{across_field}")
-        return name, raw["ports"], None if across is None else float(across)
+        values = []
+        for key in (across_field, "load_w"):
+            value = raw.get(key)
+            if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))):
+                raise InputError("must be a number", file=file, field=f"{where}.{key}")
+            values.append(None if value is None else float(value))
+        return name, raw["ports"], values[0], values[1]
     raise InputError("a node is a list of ports or a mapping with 'ports'", file=file, field=where)
 
 

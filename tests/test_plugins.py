@@ -36,6 +36,9 @@ def test_hooks_are_documented_and_prefixed():
 def test_every_hook_has_a_standard_implementation():
     pm = get_plugin_manager(autoload=False)
     for name in HOOKS:
+        assert getattr(pm.hook, name).get_hookimpls(), name
+        if inspect.signature(getattr(hookspecs, name)).parameters:
+            continue  # exercised with arguments by the tests of its feature (test_run.py)
         results = getattr(pm.hook, name)()
         assert results and all(results), name
 

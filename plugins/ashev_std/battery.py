@@ -23,7 +23,10 @@ parallel), so power limits scale by ``S`` and the voltages stay.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+from numba import njit, prange
 from pydantic import Field, model_validator
 
 from ashev import Component, ComponentParameters, Limit, Port, State, hookimpl
@@ -57,6 +60,37 @@ class BatteryParameters(ComponentParameters):
         if not self.soc_min <= self.soc_initial <= self.soc_max:
             raise ValueError("need soc_min <= soc_initial <= soc_max")
         return self
+
+
+@njit(cache=True, parallel=True)
+def _soc_table(soc, voc, rd, rc, p_dis, p_chg, power, dt_s, eta_inv, eta_c, capacity_ah, fixed_voltage, out):
+    """``soc_change`` for every (power, state of charge) pair; the same arithmetic, compiled.
+
+    ``voc``, ``rd``, ``rc``, ``p_dis`` and ``p_chg`` are the pack's values at each ``soc``
+    (see ``Battery._grid_properties``); ``fixed_voltage`` <= 0 selects the equivalent circuit.
+    """
+    m, n = out.shape  # controls by row, as the dynamic programme walks them
+    per_ah = dt_s / (3600.0 * capacity_ah)
+    for k in prange(m):
+        p = power[k]
+        q = p / eta_inv if p > 0 else p * eta_inv
+        nominal = 0.0
+        if fixed_voltage > 0:
+            current = q / fixed_voltage
+            nominal = (eta_c if current < 0 else 1.0) * current * per_ah
+        for i in range(n):
+            if p > p_dis[i] or -p > p_chg[i]:
+                out[k, i] = np.nan
+            elif fixed_voltage > 0:
+                out[k, i] = soc[i] - nominal
+            else:
+                r = rc[i] if q < 0 else rd[i]
+                disc = voc[i] * voc[i] - 4.0 * r * q
+                if disc < 0:
+                    out[k, i] = np.nan
+                else:
+                    current = (voc[i] - math.sqrt(disc)) / (2.0 * r)
+                    out[k, i] = soc[i] - (eta_c if current < 0 else 1.0) * current * per_ah
 
 
 class Battery(Component):
@@ -118,6 +152,9 @@ class Battery(Component):
         simplification, eq. 3.14 with V = 271 V) instead of the equivalent circuit's.
         """
         soc = np.asarray(soc, dtype=float)
+        power = np.asarray(terminal_power, dtype=float)
+        if soc.ndim == 2 and soc.shape[1] == 1 and power.ndim == 2 and power.shape[0] == 1:
+            return self._soc_grid(soc[:, 0], power[0], dt_s, fixed_voltage)
         if fixed_voltage is None:
             current = self.cell_current(terminal_power, soc)
         else:
@@ -128,15 +165,48 @@ class Battery(Component):
         within = (terminal_power <= discharge + 1e-9) & (-np.asarray(terminal_power) <= charge + 1e-9)
         return np.where(within, new_soc, np.nan)
 
+    def _grid_properties(self, soc: np.ndarray) -> tuple[np.ndarray, ...]:
+        """OCV, resistances and power limits on a state grid (the last grid is kept)."""
+        cached = getattr(self, "_grid_cache", None)
+        if cached is not None and cached[0].shape == soc.shape and np.array_equal(cached[0], soc):
+            return cached
+        discharge, charge = self.power_limits(soc)
+        properties = (
+            soc.copy(), self.ocv(soc), self.resistance(soc, False), self.resistance(soc, True),
+            discharge + 1e-9, charge + 1e-9,
+        )
+        if soc.size >= 64:  # a state grid, asked for again at every step; not a handful of points
+            self._grid_cache = properties
+        return properties
+
+    def _soc_grid(self, soc, power, dt_s, fixed_voltage):
+        """The (states x powers) table of ``soc_change`` that the dynamic programme asks for."""
+        p = self.parameters
+        grid, voc, rd, rc, p_dis, p_chg = self._grid_properties(np.ascontiguousarray(soc, dtype=float))
+        out = np.empty((power.size, soc.size))
+        _soc_table(
+            grid, voc, rd, rc, p_dis, p_chg, np.ascontiguousarray(power, dtype=float), float(dt_s),
+            p.inverter_efficiency, p.coulombic_efficiency, self.capacity_ah(),
+            float(fixed_voltage) if fixed_voltage else -1.0, out,
+        )
+        return out.T  # (states, powers), stored by power
+
     # -- declarations -------------------------------------------------------------------
     def transition(self, soc, dt_s, current, voltage):
         return self.soc_change(soc, dt_s, np.asarray(current) * np.asarray(voltage))
+
+    def transition_nominal(self, soc, dt_s, current, voltage):
+        """The thesis's simplification: cell current from power at the nominal voltage."""
+        power = np.asarray(current) * np.asarray(voltage)
+        return self.soc_change(soc, dt_s, power, fixed_voltage=self.parameters.nominal_voltage_v)
 
     def states(self):
         p = self.parameters
         return [
             State("soc", "-", p.soc_min, p.soc_max, p.soc_initial, p.soc_initial,
-                  ("terminal.current", "terminal.voltage"), self.transition, "state of charge")
+                  ("terminal.current", "terminal.voltage"), self.transition, "state of charge",
+                  variants={"nominal": self.transition_nominal},
+                  energy_j_per_unit=3600.0 * self.capacity_ah() * p.nominal_voltage_v)
         ]
 
     def limits(self):

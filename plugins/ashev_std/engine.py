@@ -172,7 +172,11 @@ class Engine(Component):
         ]
 
     def costs(self):
-        return [Cost("fuel", "g", "fuel_rate", "fuel burnt")]
+        p = self.parameters
+        return [
+            Cost("fuel", "g", "fuel_rate", "fuel burnt", energy_j_per_unit=p.lhv_kj_per_g * 1e3,
+                 litres_per_unit=1.0 / p.fuel_density_g_per_l)
+        ]
 
     def mass_kg(self) -> float:
         return self.parameters.mass_kg * self.scale
@@ -184,3 +188,40 @@ class Engine(Component):
 @hookimpl
 def ashev_component_types():
     return [Engine]
+
+
+@hookimpl
+def ashev_component_plots(component, series, directory):
+    """The fuel map as BSFC contours with the run's operating points (thesis Fig. 7.7)."""
+    if not isinstance(component, Engine):
+        return []
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from pathlib import Path
+
+    engine_map = component.map
+    speeds = np.linspace(engine_map.min_speed, engine_map.max_speed, 120)
+    full = component.max_torque(speeds)
+    torques = np.linspace(1.0, float(full.max()), 120)
+    w, t = np.meshgrid(speeds, torques)
+    bsfc = component.fuel_rate(t, w) / (t * w / 3.6e6)
+    bsfc[t > component.max_torque(w)] = np.nan
+    fig, ax = plt.subplots(figsize=(7, 5))
+    contours = ax.contour(w * 60 / (2 * np.pi), t, bsfc, levels=np.arange(220, 420, 15), cmap="viridis")
+    ax.clabel(contours, fmt="%d", fontsize=7)
+    ax.plot(speeds * 60 / (2 * np.pi), full, "k-", label="full load")
+    torque = np.asarray(series[component.dotted("shaft.torque")])
+    speed = np.asarray(series[component.dotted("shaft.speed")])
+    on = torque > 0
+    ax.scatter(speed[on] * 60 / (2 * np.pi), torque[on], s=8, c="r", alpha=0.5, label="operating points")
+    ax.set_xlabel("speed [rpm]")
+    ax.set_ylabel("torque [N*m]")
+    ax.set_title(f"{component.name}: BSFC [g/kWh] and operating points")
+    ax.legend(loc="lower right")
+    fig.tight_layout()
+    path = Path(directory) / f"{component.name}_map.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return [path]

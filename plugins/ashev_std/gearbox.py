@@ -10,12 +10,15 @@ from __future__ import annotations
 
 from pydantic import Field, field_validator
 
-from ashev import Component, ComponentParameters, Control, Port, hookimpl
+import numpy as np
+
+from ashev import Component, ComponentParameters, Control, Port, State, hookimpl
 
 
 class GearboxParameters(ComponentParameters):
     ratios: tuple[float, ...]
     mass_kg: float = Field(ge=0)
+    shift_limit: int | None = Field(None, ge=1, description="most gears changed per step; makes the gear a state")
 
     @field_validator("ratios")
     @classmethod
@@ -47,6 +50,23 @@ class Gearbox(Component):
 
     def controls(self):
         return [Control("ratio", priority=0, required=True, choices=self.gear_ratios(), description="gear ratio")]
+
+    def gear_transition(self, gear, dt_s, ratio):
+        """Next gear index: the one whose ratio is chosen, if within the shift limit."""
+        ratios = np.asarray(self.gear_ratios())
+        chosen = np.argmin(np.abs(np.asarray(ratio, dtype=float)[..., None] - ratios), axis=-1).astype(float)
+        allowed = np.abs(chosen - np.asarray(gear, dtype=float)) <= self.parameters.shift_limit
+        return np.where(allowed, chosen, np.nan)
+
+    def states(self):
+        if self.parameters.shift_limit is None:
+            return []
+        n = len(self.parameters.ratios)
+        return [
+            State("gear", "-", 0, n - 1, None, None, ("ratio",), self.gear_transition,
+                  f"gear index; at most {self.parameters.shift_limit} gear(s) per step",
+                  choices=tuple(float(i) for i in range(n)))
+        ]
 
     def mass_kg(self) -> float:
         return self.parameters.mass_kg  # constant mass at any ratio scale (Table 3.1)

@@ -1,0 +1,403 @@
+"""Generic dynamic programming over a lookup table (thesis section 6.2).
+
+States, controls, transitions and costs all come from the components:
+
+* the continuous state (one, e.g. a battery's state of charge) lives on a uniform grid between
+  its bounds; the cost-to-go is linearly interpolated in it, with boundary lines at the edges of
+  the feasible region (see :mod:`ashev.dp_kernel`);
+* discrete states (e.g. a gear when shifts are limited) are exact indices;
+* controls are the table's feasible combinations at each step; combinations with identical state
+  inputs are merged into the cheapest (exact pruning: they lead to the same next state);
+* the stage cost is the sum of the components' costs; the transition is the state owner's;
+* the terminal condition is a window ``|x_T - target| <= tolerance`` (charge sustaining by
+  default) or free.
+
+The forward pass re-optimises at the actual, off-grid state at every step using the stored
+cost-to-go, and applies the exact transition.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable, Mapping
+
+import numpy as np
+
+from . import dp_kernel
+from .component import Component, State
+from .errors import InputError
+from .table import LookupTable
+
+BIG = dp_kernel.BIG
+LIMIT = dp_kernel.LIMIT
+
+
+@dataclass
+class DPOptions:
+    """Settings of one dynamic programme; every field has a default.
+
+    ``grid``: points per continuous state (``{"bat.soc": 2001}``); ``initial`` and ``target``
+    override the states' defaults (``None`` target: free end); ``tolerance``: half-width of the
+    terminal window; ``terminal_weight``: cost per unit of final deviation from the target,
+    inside the window (the score's eq. 6.2 penalty, so that the programme optimises the score);
+    ``variant``: name of an alternative transition (``"nominal"``).
+    """
+
+    grid: Mapping[str, int] = field(default_factory=dict)
+    initial: Mapping[str, float] = field(default_factory=dict)
+    target: Mapping[str, float | None] = field(default_factory=dict)
+    tolerance: float = 1e-3
+    terminal_weight: Mapping[str, float] = field(default_factory=dict)
+    variant: str | None = None
+    default_points: int = 1001
+    progress: bool = False
+
+
+@dataclass
+class StateSpec:
+    name: str
+    component: Component
+    state: State
+    transition: Callable[..., np.ndarray]
+    initial: float | None
+    target: float | None
+
+
+@dataclass
+class Step:
+    """The controls of one step after pruning."""
+
+    combos: np.ndarray  # combination indices into the table
+    cost: np.ndarray
+    inputs: list[np.ndarray]  # inputs of the continuous state's transition, one per input
+    discrete_inputs: list[np.ndarray]
+
+
+@dataclass
+class DPSolution:
+    status: str  # "ok" or "infeasible"
+    cost: float
+    combos: np.ndarray  # chosen combination per step (-1 where none was feasible)
+    states: dict[str, np.ndarray]
+    stage_costs: np.ndarray
+    cost_to_go: float
+    backward_s: float
+    forward_s: float
+    missed_steps: list[int] = field(default_factory=list)
+
+    @property
+    def dp_s(self) -> float:
+        return self.backward_s + self.forward_s
+
+
+def state_specs(table: LookupTable, options: DPOptions) -> tuple[StateSpec | None, StateSpec | None]:
+    """The continuous and the discrete state of the problem (at most one of each)."""
+    continuous, discrete = [], []
+    for component in table.model.topology.instances.values():
+        for state in component.states():
+            name = component.dotted(state.name)
+            if options.variant and options.variant in state.variants:
+                transition = state.variants[options.variant]
+            else:
+                transition = state.transition
+            initial = options.initial.get(name, state.initial)
+            target = options.target[name] if name in options.target else state.target
+            spec = StateSpec(name, component, state, transition, initial, target)
+            (discrete if state.discrete else continuous).append(spec)
+    if len(continuous) > 1 or len(discrete) > 1:
+        names = [s.name for s in continuous + discrete]
+        raise InputError(f"this dynamic programme handles one continuous and one discrete state, got {names}")
+    for name in options.grid:
+        if not continuous or name != continuous[0].name:
+            raise InputError(f"unknown continuous state {name!r}", field="grid")
+    return (continuous[0] if continuous else None), (discrete[0] if discrete else None)
+
+
+def _inputs(table: LookupTable, spec: StateSpec | None, t: int, combos: np.ndarray) -> list[np.ndarray]:
+    if spec is None:
+        return []
+    arrays = table.state_inputs[spec.name]
+    return [arrays[spec.component.dotted(i)][t, combos] for i in spec.state.inputs]
+
+
+def prepare_steps(table: LookupTable, cont: StateSpec | None, disc: StateSpec | None) -> list[Step]:
+    """Feasible combinations per step, merged where they give the same state inputs."""
+    total = np.zeros(table.feasible.shape)
+    for array in table.costs.values():
+        total += array
+    steps = []
+    for t in range(table.steps):
+        combos = np.flatnonzero(table.feasible[t])
+        cost = total[t, combos]
+        inputs = _inputs(table, cont, t, combos)
+        discrete_inputs = _inputs(table, disc, t, combos)
+        keys = inputs + discrete_inputs
+        if keys and combos.size > 1:
+            # Sort by the keys, then by cost: the first of every run of equal keys is the cheapest.
+            order = np.lexsort([cost, *reversed(keys)])
+            stacked = np.stack([k[order] for k in keys])
+            first = np.ones(order.size, dtype=bool)
+            first[1:] = np.any(stacked[:, 1:] != stacked[:, :-1], axis=0)
+            keep = np.sort(order[first])  # back in combination order: ties resolve the same way
+            combos, cost = combos[keep], cost[keep]
+            inputs = [a[keep] for a in inputs]
+            discrete_inputs = [a[keep] for a in discrete_inputs]
+        steps.append(Step(combos, np.ascontiguousarray(cost), inputs, discrete_inputs))
+    return steps
+
+
+class Problem:
+    """A dynamic programme built from a lookup table."""
+
+    def __init__(self, table: LookupTable, options: DPOptions | None = None):
+        self.table = table
+        self.options = options or DPOptions()
+        self.cont, self.disc = state_specs(table, self.options)
+        self.dt = table.dt_s
+        if self.cont is not None:
+            state = self.cont.state
+            points = int(self.options.grid.get(self.cont.name, self.options.default_points))
+            if points < 2:
+                raise InputError("a state grid needs at least 2 points", field=f"grid.{self.cont.name}")
+            self.grid = np.linspace(state.lower, state.upper, points)
+        else:
+            self.grid = np.zeros(1)
+        self.x0 = float(self.grid[0])
+        self.h = float(self.grid[1] - self.grid[0]) if self.grid.size > 1 else 1.0
+        self.discrete_values = np.asarray(self.disc.state.choices) if self.disc else np.zeros(1)
+        self.steps = prepare_steps(table, self.cont, self.disc)
+
+    # -- transitions ------------------------------------------------------------------------
+    def next_continuous(self, step: Step, x: np.ndarray) -> np.ndarray:
+        """Next continuous state for every (state point, control); NaN if infeasible."""
+        if self.cont is None:
+            return np.zeros((x.size, step.combos.size))
+        inputs = [a[None, :] for a in step.inputs]
+        nxt = np.asarray(self.cont.transition(x[:, None], self.dt, *inputs), dtype=float)
+        # States beyond the bounds are rejected by the interpolation itself (dp_kernel).
+        return np.broadcast_to(nxt, (x.size, step.combos.size))
+
+    def next_discrete(self, step: Step) -> np.ndarray:
+        """Index of the next discrete state for every (discrete state, control), -1 if not allowed."""
+        if self.disc is None:
+            return np.zeros((1, step.combos.size), dtype=np.int64)
+        g = self.discrete_values[:, None]
+        inputs = [a[None, :] for a in step.discrete_inputs]
+        nxt = np.asarray(self.disc.transition(g, self.dt, *inputs), dtype=float)
+        nxt = np.broadcast_to(nxt, (g.shape[0], step.combos.size))
+        index = np.full(nxt.shape, -1, dtype=np.int64)
+        ok = np.isfinite(nxt)
+        index[ok] = np.searchsorted(self.discrete_values, nxt[ok])
+        return index
+
+    # -- terminal condition -----------------------------------------------------------------
+    def open_bounds(self, J: np.ndarray) -> np.ndarray:
+        """Feasible range of every slice with no boundary line: the whole grid."""
+        G = self.discrete_values.size
+        return np.array([np.full(G, self.grid[0]), J[:, 0], np.full(G, self.grid[-1]), J[:, -1]])
+
+    def terminal(self, free: bool):
+        G, n = self.discrete_values.size, self.grid.size
+        J = np.zeros((G, n))
+        target = None if self.cont is None else self.cont.target
+        weight = 0.0 if self.cont is None else float(self.options.terminal_weight.get(self.cont.name, 0.0))
+        if target is not None:
+            J[:] = weight * np.abs(self.grid - target)
+        if target is not None and not free:
+            tol = self.options.tolerance
+            low, high = max(target - tol, self.grid[0]), min(target + tol, self.grid[-1])
+            J[:, (self.grid < low - 1e-12) | (self.grid > high + 1e-12)] = BIG
+        if self.disc is not None and self.disc.target is not None:
+            J[self.discrete_values != self.disc.target, :] = BIG
+        bounds = self.open_bounds(J)
+        if target is not None and not free:
+            bounds[0], bounds[2] = low, high
+            bounds[1], bounds[3] = weight * (target - low), weight * (high - target)
+        return J, bounds
+
+    # -- boundary lines ---------------------------------------------------------------------
+    def _preimages(self, step: Step, targets: np.ndarray, ks: np.ndarray) -> np.ndarray:
+        """States from which control ``ks[j]`` lands on ``targets[j]`` (fixed-point iteration)."""
+        x = np.clip(targets.copy(), self.grid[0], self.grid[-1])
+        inputs = [a[ks] for a in step.inputs]
+        tolerance = 1e-12 + 1e-10 * np.abs(targets)
+        for _ in range(10):  # the change of state depends weakly on the state: a few rounds do
+            nxt = np.asarray(self.cont.transition(x, self.dt, *inputs), dtype=float)
+            residual = targets - nxt
+            if not np.any(np.abs(residual) > tolerance):  # converged (NaN: infeasible, stays NaN)
+                break
+            x = x + residual
+        return np.where(np.abs(residual) <= tolerance, x, np.nan)
+
+    def _evaluate(self, step, nd, gi, points, J, bounds):
+        values = np.empty(points.size)
+        args = np.empty(points.size, dtype=np.int64)
+        nxt = np.ascontiguousarray(self.next_continuous(step, points))
+        lbx, lbJ, ubx, ubJ = bounds
+        dp_kernel.evaluate_points(J, lbx, lbJ, ubx, ubJ, self.x0, self.h, gi, nxt, step.cost, nd, values, args)
+        return values, args
+
+    def boundaries(self, step, nd, J_t, J_next, bounds_next) -> np.ndarray:
+        """Boundary lines of step t, from its cost-to-go on the grid and step t+1's lines.
+
+        Where the feasible grid points of a slice stop short of the grid's end, the exact edge
+        of the feasible region lies in the cell beyond: it is the preimage, under one of the
+        controls, of the edge at step t+1. Each candidate is evaluated exactly; the outermost
+        feasible one becomes the boundary line.
+        """
+        bounds = self.open_bounds(J_t)
+        G, n = J_t.shape
+        if self.cont is None or step.combos.size == 0:
+            return bounds
+        lbx_n, _, ubx_n, _ = bounds_next
+        for gi in range(G):
+            finite = np.flatnonzero(J_t[gi] < LIMIT)
+            if finite.size == 0:
+                bounds[0, gi], bounds[2, gi] = self.grid[-1], self.grid[0]  # empty until shown otherwise
+            for low in (True, False):
+                if finite.size:
+                    f = finite[0] if low else finite[-1]
+                    if (low and f == 0) or (not low and f == n - 1):
+                        continue
+                    region = (self.grid[f - 1], self.grid[f]) if low else (self.grid[f], self.grid[f + 1])
+                    # Conservative until a boundary is found: the outermost feasible grid point.
+                    bounds[0 if low else 2, gi] = self.grid[f]
+                    bounds[1 if low else 3, gi] = J_t[gi, f]
+                else:
+                    region = (self.grid[0], self.grid[-1])
+                ks = np.flatnonzero(nd[gi] >= 0)
+                if ks.size == 0:
+                    continue
+                edges = np.array([_edge(J_next[g], self.grid, lbx_n[g], ubx_n[g], low=low)
+                                  for g in range(J_next.shape[0])])
+                targets = edges[nd[gi, ks]]
+                ok = np.isfinite(targets)
+                ks, targets = ks[ok], targets[ok]
+                if ks.size == 0:
+                    continue
+                points = self._preimages(step, targets, ks)
+                points = points[np.isfinite(points) & (points > region[0]) & (points < region[1])]
+                if points.size == 0:
+                    continue
+                points = np.unique(points)
+                values, _ = self._evaluate(step, nd, gi, points, J_next, bounds_next)
+                feasible = np.flatnonzero(values < LIMIT)
+                if feasible.size:
+                    j = feasible[0] if low else feasible[-1]
+                    bounds[0 if low else 2, gi] = points[j]
+                    bounds[1 if low else 3, gi] = values[j]
+        return bounds
+
+    # -- solution ---------------------------------------------------------------------------
+    def solve(self, *, free_end: bool = False) -> DPSolution:
+        T = len(self.steps)
+        G, n = self.discrete_values.size, self.grid.size
+        start = time.perf_counter()
+        J = np.empty((T + 1, G, n))
+        bounds = np.empty((T + 1, 4, G))
+        J[T], bounds[T] = self.terminal(free_end)
+        iterator = range(T - 1, -1, -1)
+        if self.options.progress:
+            from tqdm import tqdm
+
+            iterator = tqdm(iterator, total=T, desc="dynamic programme", delay=1.0, leave=False)
+        for t in iterator:
+            step = self.steps[t]
+            # Controls by row: a transition that returns a transposed view costs no copy here.
+            nxt = np.ascontiguousarray(self.next_continuous(step, self.grid).T)
+            nd = self.next_discrete(step)
+            lbx, lbJ, ubx, ubJ = bounds[t + 1]
+            dp_kernel.backward_step(J[t + 1], lbx, lbJ, ubx, ubJ, self.x0, self.h, nxt, step.cost, nd, J[t])
+            bounds[t] = self.boundaries(step, nd, J[t], J[t + 1], bounds[t + 1])
+        backward_s = time.perf_counter() - start
+        start = time.perf_counter()
+        solution = self.forward(J, bounds)
+        solution.backward_s = backward_s
+        solution.forward_s = time.perf_counter() - start
+        return solution
+
+    def initial_point(self, J0, bounds0) -> tuple[float, int, float]:
+        x = float(self.cont.initial) if self.cont is not None else 0.0
+        lbx, lbJ, ubx, ubJ = bounds0
+        candidates = range(self.discrete_values.size)
+        if self.disc is not None and self.disc.initial is not None:
+            candidates = [int(np.searchsorted(self.discrete_values, self.disc.initial))]
+        best = (BIG, 0)
+        for g in candidates:
+            value = dp_kernel.interpolate(J0, g, x, self.x0, self.h, 1.0 / self.h, J0.shape[1], lbx, lbJ, ubx, ubJ)
+            if value < best[0]:
+                best = (value, g)
+        return x, best[1], best[0]
+
+    def forward(self, J, bounds) -> DPSolution:
+        T = len(self.steps)
+        x, g, to_go = self.initial_point(J[0], bounds[0])
+        combos = np.full(T, -1, dtype=np.int64)
+        stage = np.zeros(T)
+        xs, gs = np.empty(T + 1), np.empty(T + 1)
+        xs[0], gs[0] = x, self.discrete_values[g]
+        missed = []
+        for t, step in enumerate(self.steps):
+            nd = self.next_discrete(step)
+            point = np.array([x])
+            lbx, lbJ, ubx, ubJ = bounds[t + 1]
+            values = np.empty(1)
+            args = np.empty(1, dtype=np.int64)
+            nxt = np.ascontiguousarray(self.next_continuous(step, point))
+            dp_kernel.evaluate_points(J[t + 1], lbx, lbJ, ubx, ubJ, self.x0, self.h, g, nxt, step.cost, nd, values, args)
+            k = int(args[0])
+            if k < 0:
+                k = self._fallback(step, nxt[0], nd[g])
+                if k < 0:
+                    missed.append(t)
+                    xs[t + 1:], gs[t + 1:] = np.nan, np.nan
+                    break
+                missed.append(t)
+            combos[t] = step.combos[k]
+            stage[t] = step.cost[k]
+            if self.cont is not None:
+                x = min(max(float(nxt[0, k]), self.grid[0]), self.grid[-1])
+            g = int(nd[g, k])
+            xs[t + 1], gs[t + 1] = x, self.discrete_values[g]
+        states = {}
+        if self.cont is not None:
+            states[self.cont.name] = xs
+        if self.disc is not None:
+            states[self.disc.name] = gs
+        status = "ok" if to_go < LIMIT and not missed else "infeasible"
+        return DPSolution(status, float(stage.sum()), combos, states, stage, float(to_go), 0.0, 0.0, missed)
+
+    def _fallback(self, step, nxt_row, nd_row) -> int:
+        """Where no control reaches a feasible continuation: the cheapest that stays in bounds."""
+        tol = 1e-12
+        ok = np.isfinite(nxt_row) & (nd_row >= 0) & (nxt_row >= self.grid[0] - tol) & (nxt_row <= self.grid[-1] + tol)
+        if not ok.any():
+            return -1
+        cost = np.where(ok, step.cost, BIG)
+        return int(np.argmin(cost))
+
+
+def _edge(J_row: np.ndarray, grid: np.ndarray, lower: float, upper: float, *, low: bool) -> float:
+    """Lowest (or highest) feasible state of one slice: its boundary line if that lies beyond
+    the feasible grid points, else the outermost feasible grid point; NaN for an empty slice."""
+    if lower > upper:
+        return np.nan
+    finite = np.flatnonzero(J_row < LIMIT)
+    boundary = lower if low else upper
+    if finite.size == 0:
+        return float(boundary)
+    on_grid = float(grid[finite[0] if low else finite[-1]])
+    return min(on_grid, float(boundary)) if low else max(on_grid, float(boundary))
+
+
+def solve(table: LookupTable, options: DPOptions | None = None) -> DPSolution:
+    """Optimal control of ``table`` by dynamic programming; falls back to a free end state when
+    the terminal condition cannot be met from the initial state."""
+    problem = Problem(table, options)
+    solution = problem.solve()
+    if solution.status != "ok":
+        relaxed = problem.solve(free_end=True)
+        relaxed.status = "off_target" if relaxed.status == "ok" else "infeasible"
+        return relaxed
+    return solution

@@ -1,0 +1,413 @@
+"""``ashev run``: a topology over a drive cycle, its optimal energy management and its score.
+
+The pipeline: topology -> model (assembly) -> lookup table -> dynamic programme (or a replayed
+control sequence) -> score (thesis Table 6.1) -> JSON, CSV and plots.
+
+Score (Table 6.1; FailValue 4000 by default):
+
+* ``no_solution``: the topology has no valid driver set; score = FailValue.
+* ``missing_entries``: some steps have no feasible control (the components cannot follow the
+  cycle); score = FailValue * (0.66 + 0.33 * missed / steps). The DP is not run.
+* ``pass``: the fuel of the optimal trajectory plus the SOC penalties of eq. 6.2 (zero when the
+  final state is on target and the bounds hold), the final state within the tolerance.
+* ``soc_off_target``: the terminal condition cannot be met (or a replayed sequence misses it):
+  fuel plus the penalties of eq. 6.2 for the miss and for any bound violation.
+
+The penalty prices a state deviation as the fuel a power plant would burn to restore it:
+``dSOCtoGas = E / (LHV * 0.153)`` per unit of state, ``E`` the energy a unit of the state
+stores (``3600 * Q * V_nom`` for a battery) and ``LHV`` the fuel's lower heating value.
+"""
+
+from __future__ import annotations
+
+import csv
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+
+from . import dp as dynamic_programme
+from .assembly import assemble
+from .cycles import Cycle, load_cycle
+from .errors import InputError
+from .model import OK, Model
+from .table import LookupTable, build_table, exogenous_values, grid_settings
+from .topology import Topology, load_topology
+
+FAIL_VALUE = 4000.0
+GRID_TO_STORAGE_EFFICIENCY = 0.153  # power plant 20 %, transmission 85 %, charging 90 % (thesis 6.3)
+
+PASS = "pass"
+NO_SOLUTION = "no_solution"
+MISSING_ENTRIES = "missing_entries"
+SOC_OFF_TARGET = "soc_off_target"
+
+
+@dataclass
+class RunResult:
+    """Everything ``ashev run`` reports; ``to_json()`` gives the documented keys."""
+
+    topology: str
+    cycle: str
+    status: str
+    score: float
+    distance_km: float
+    costs: dict[str, float] = field(default_factory=dict)
+    states: dict[str, dict[str, float]] = field(default_factory=dict)
+    timing_s: float = 0.0
+    message: str = ""
+    timings: dict[str, float] = field(default_factory=dict)
+    series: dict[str, np.ndarray] = field(default_factory=dict)
+    missed_steps: list[int] = field(default_factory=list)
+    model: Model | None = None
+    table: LookupTable | None = None
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "topology": self.topology,
+            "cycle": self.cycle,
+            "status": self.status,
+            "score": self.score,
+            "distance_km": self.distance_km,
+            "costs": self.costs,
+            "states": self.states,
+            "timing_s": self.timing_s,
+            "timings_s": self.timings,
+            "message": self.message,
+            "missed_steps": self.missed_steps,
+        }
+
+    def write_csv(self, path: str | Path) -> None:
+        """The time series, one row per step: time, speed, drivers, variables, states, costs."""
+        if not self.series:
+            raise InputError("this run has no time series (no feasible trajectory)", file=path)
+        names = list(self.series)
+        rows = np.column_stack([np.asarray(self.series[n], dtype=float) for n in names])
+        with open(path, "w", newline="", encoding="utf-8") as handle:
+            writer = csv.writer(handle)
+            writer.writerow(names)
+            for row in rows:
+                writer.writerow([f"{v:.10g}" for v in row])
+
+    def summary(self) -> str:
+        lines = [f"topology: {self.topology}", f"cycle: {self.cycle} ({self.distance_km:.3f} km)",
+                 f"status: {self.status}", f"score: {self.score:.3f}"]
+        for name, value in self.costs.items():
+            lines.append(f"{name}: {value:.3f}")
+        for name, values in self.states.items():
+            lines.append(f"{name}: initial {values['initial']:.4f} final {values['final']:.4f}")
+        lines.append(f"run time: {self.timing_s:.2f} s")
+        if self.message:
+            lines.append(self.message)
+        return "\n".join(lines)
+
+
+def _primary_cost(model: Model):
+    for component in model.topology.instances.values():
+        for cost in component.costs():
+            return component, cost
+    return None, None
+
+
+def state_penalty_weights(model: Model) -> dict[str, float]:
+    """Cost units per unit of each continuous state (eq. 6.3, dSOCtoGas)."""
+    _, cost = _primary_cost(model)
+    weights = {}
+    for component in model.topology.instances.values():
+        for state in component.states():
+            if state.discrete or state.energy_j_per_unit is None:
+                continue
+            if cost is None or not cost.energy_j_per_unit:
+                continue
+            weights[component.dotted(state.name)] = state.energy_j_per_unit / (
+                cost.energy_j_per_unit * GRID_TO_STORAGE_EFFICIENCY
+            )
+    return weights
+
+
+def missing_score(missed: int, steps: int, fail_value: float = FAIL_VALUE) -> float:
+    return fail_value * 0.66 + fail_value * 0.33 * missed / max(steps, 1)
+
+
+def cost_report(model: Model, table: LookupTable, cycle: Cycle, stage_total: float) -> dict[str, float]:
+    """Costs by name with unit (``fuel_g``), and per distance when the cost has a volume."""
+    component, cost = _primary_cost(model)
+    if cost is None:
+        return {}
+    report = {f"{cost.name}_{cost.unit}": stage_total}
+    distance = cycle.distance_km
+    if cost.litres_per_unit and distance > 0:
+        report[f"{cost.name}_l_per_100km"] = stage_total * cost.litres_per_unit / distance * 100.0
+    return report
+
+
+def _settings(topology: Topology) -> tuple[Any, dict[str, Any]]:
+    spec = topology.spec
+    return (spec.cycle if spec else None), dict(spec.dp) if spec else {}
+
+
+def resolve_cycle(topology: Topology, cycle: str | Path | Cycle | None) -> Cycle:
+    if isinstance(cycle, Cycle):
+        return cycle
+    if cycle is None:
+        cycle, _ = _settings(topology)
+        if cycle is None:
+            cycle = "hwfet"
+        elif topology.source and isinstance(cycle, str) and ("/" in cycle or cycle.endswith((".csv", ".yaml"))):
+            cycle = str(Path(topology.source).parent / cycle)
+    return load_cycle(cycle)
+
+
+def dp_options(topology: Topology, grid: Mapping[str, int] | None = None, **overrides) -> dynamic_programme.DPOptions:
+    """DP settings: defaults, then the topology's ``dp:`` section, then explicit arguments."""
+    _, raw = _settings(topology)
+    allowed = {"grid", "initial", "target", "tolerance", "variant"}
+    unknown = set(raw) - allowed
+    if unknown:
+        raise InputError(f"unknown DP setting {sorted(unknown)[0]!r} (known: {', '.join(sorted(allowed))})",
+                         file=topology.source, field="dp")
+    options = dynamic_programme.DPOptions(
+        grid={**raw.get("grid", {}), **(grid or {})},
+        initial=dict(raw.get("initial", {})),
+        target=dict(raw.get("target", {})),
+        tolerance=float(raw.get("tolerance", dynamic_programme.DPOptions.tolerance)),
+        variant=raw.get("variant"),
+    )
+    for key, value in overrides.items():
+        if value is not None:
+            setattr(options, key, value)
+    return options
+
+
+def apply_accessory_load(topology: Topology, watts: float) -> None:
+    """Put a constant power load on the electrical bus (the one node with a fixed voltage)."""
+    buses = [n for n in topology.nodes.get("electrical", []) if n.across_value is not None]
+    if len(buses) != 1:
+        raise InputError(
+            f"an accessory load needs exactly one electrical node with a fixed voltage, found {len(buses)}; "
+            "set 'load_w' on the node in the topology instead", file=topology.source, field="nodes.electrical",
+        )
+    buses[0].load_w = float(watts)
+
+
+def run(
+    topology: str | Path | Topology,
+    cycle: str | Path | Cycle | None = None,
+    *,
+    grid: Mapping[str, int] | None = None,
+    controls: str | Path | Mapping[str, Any] | None = None,
+    accessory_w: float | None = None,
+    variant: str | None = None,
+    progress: bool = False,
+    fail_value: float = FAIL_VALUE,
+) -> RunResult:
+    """Optimal energy management of a topology over a cycle (or a replayed control sequence).
+
+    Examples
+    --------
+    >>> result = run("series", "us06_segment", grid={"bat.soc": 201})
+    >>> result.status in ("pass", "soc_off_target", "missing_entries")
+    True
+    """
+    start = time.perf_counter()
+    timings: dict[str, float] = {}
+    if not isinstance(topology, Topology):
+        topology = load_topology(topology)
+    if accessory_w:
+        apply_accessory_load(topology, accessory_w)
+    cyc = resolve_cycle(topology, cycle)
+    options = dp_options(topology, grid, variant=variant, progress=progress)
+
+    t = time.perf_counter()
+    model = assemble(topology)
+    timings["assemble"] = time.perf_counter() - t
+    base = dict(topology=topology.name, cycle=cyc.name, distance_km=cyc.distance_km)
+    if model.status != OK:
+        return RunResult(**base, status=NO_SOLUTION, score=fail_value, timing_s=time.perf_counter() - start,
+                         message="no valid set of drivers: the topology cannot be solved", timings=timings, model=model)
+
+    t = time.perf_counter()
+    grids = grid_settings(topology.spec.controls if topology.spec else {}, model, file=topology.source)
+    table = build_table(model, cyc, grids)
+    timings["table"] = time.perf_counter() - t
+
+    if controls is not None:
+        result = replay(model, table, cyc, controls, options, fail_value)
+    else:
+        infeasible = table.infeasible_steps()
+        if infeasible.size:
+            return RunResult(
+                **base, status=MISSING_ENTRIES, score=missing_score(infeasible.size, table.steps, fail_value),
+                timing_s=time.perf_counter() - start, timings=timings, model=model, table=table,
+                missed_steps=[int(s) for s in infeasible],
+                message=f"no feasible control at {infeasible.size} of {table.steps} steps: {_ranges(infeasible)}",
+            )
+        t = time.perf_counter()
+        options.terminal_weight = {**state_penalty_weights(model), **options.terminal_weight}
+        solution = dynamic_programme.solve(table, options)
+        timings["dp"] = time.perf_counter() - t
+        result = score_solution(model, table, cyc, solution, options, fail_value)
+    result.timings = {**timings, **result.timings}
+    result.timing_s = time.perf_counter() - start
+    return result
+
+
+def _ranges(steps: np.ndarray) -> str:
+    """``[3, 4, 5, 9]`` -> ``"3-5, 9"`` (step indices, from 0)."""
+    parts, start, prev = [], None, None
+    for s in map(int, steps):
+        if start is None:
+            start = prev = s
+        elif s == prev + 1:
+            prev = s
+        else:
+            parts.append(f"{start}-{prev}" if prev > start else str(start))
+            start = prev = s
+    if start is not None:
+        parts.append(f"{start}-{prev}" if prev > start else str(start))
+    return ", ".join(parts)
+
+
+def score_solution(model, table, cycle, solution, options, fail_value) -> RunResult:
+    """Score a DP solution and attach its time series."""
+    result = _score(model, table, cycle, solution, options, fail_value)
+    if result.status != MISSING_ENTRIES:
+        result.series = trajectory_series(model, table, cycle, solution.combos, solution.states)
+    return result
+
+
+def _score(model, table, cycle, solution, options, fail_value) -> RunResult:
+    base = dict(topology=model.topology.name, cycle=cycle.name, distance_km=cycle.distance_km)
+    problem_states = dynamic_programme.state_specs(table, options)
+    cont = problem_states[0]
+    weights = state_penalty_weights(model)
+    states = {name: {"initial": float(v[0]), "final": float(v[-1])} for name, v in solution.states.items()}
+    if solution.missed_steps and solution.status == "infeasible":
+        missed = solution.missed_steps
+        return RunResult(**base, status=MISSING_ENTRIES, score=missing_score(len(missed), table.steps, fail_value),
+                         states=states, missed_steps=missed, model=model, table=table,
+                         message=f"the state cannot be kept within its bounds from step {missed[0]}")
+    penalty, off_target = 0.0, False
+    if cont is not None:
+        x = solution.states[cont.name]
+        weight = weights.get(cont.name, 0.0)
+        if cont.target is not None:
+            miss = abs(x[-1] - cont.target)
+            penalty += miss * weight
+            off_target = miss > options.tolerance + 1e-9
+        state = cont.state
+        violation = np.sum(np.maximum(state.lower - x, 0.0) + np.maximum(x - state.upper, 0.0))
+        penalty += violation * weight
+        off_target = off_target or violation > 0
+    status = SOC_OFF_TARGET if (off_target or solution.status == "off_target") else PASS
+    return RunResult(
+        **base, status=status, score=solution.cost + penalty,
+        costs=cost_report(model, table, cycle, solution.cost), states=states, model=model, table=table,
+        timings={"dp_backward": solution.backward_s, "dp_forward": solution.forward_s},
+    )
+
+
+def trajectory_series(model: Model, table: LookupTable, cycle: Cycle, combos: np.ndarray, states) -> dict:
+    """Every variable along a trajectory of table combinations (one row per step)."""
+    steps = np.arange(table.steps)
+    ok = combos >= 0
+    values = {name: array[:, 0] if array.ndim == 2 else array for name, array in table.exogenous.items()}
+    for name, array in table.control_values.items():
+        rows = np.zeros(table.steps, dtype=int) if array.shape[0] == 1 else steps
+        values[name] = np.where(ok, array[rows, np.maximum(combos, 0)], np.nan)
+    return evaluate_series(model, cycle, values, states)
+
+
+def evaluate_series(model: Model, cycle: Cycle, values: dict[str, np.ndarray], states) -> dict:
+    out = model.evaluate(values)
+    speed = np.asarray(cycle.speed_m_per_s)
+    series = {
+        "time_s": np.asarray(cycle.time_s)[:-1],
+        "speed_m_per_s": 0.5 * (speed[1:] + speed[:-1]),
+        "grade": np.asarray(cycle.grade)[:-1],
+    }
+    for name in model.drivers:
+        series[name] = np.asarray(out[name], dtype=float)
+    for name in model.variables:
+        if name not in series:
+            series[name] = np.asarray(out[name], dtype=float)
+    for name, trajectory in states.items():
+        series[name] = np.asarray(trajectory)[:-1]
+    return series
+
+
+# -- replay -----------------------------------------------------------------------------------
+def read_controls(path: str | Path, model: Model, steps: int) -> dict[str, np.ndarray]:
+    """A control sequence from CSV: one column per control (its dotted name), one row per step."""
+    path = Path(path)
+    try:
+        with open(path, newline="", encoding="utf-8") as handle:
+            rows = [r for r in csv.reader(line for line in handle if not line.startswith("#"))]
+    except FileNotFoundError:
+        raise InputError("file not found", file=path) from None
+    if not rows:
+        raise InputError("empty control file", file=path)
+    header = [h.strip() for h in rows[0]]
+    missing = [c for c in model.controls if c not in header]
+    if missing:
+        raise InputError(f"missing control column(s) {', '.join(missing)}", file=path, field="header")
+    if len(rows) - 1 != steps:
+        raise InputError(f"expected {steps} rows of controls (one per step), found {len(rows) - 1}", file=path)
+    values = {}
+    for name in model.controls:
+        column = header.index(name)
+        try:
+            values[name] = np.array([float(r[column]) for r in rows[1:]])
+        except (ValueError, IndexError):
+            raise InputError("non-numeric or missing value", file=path, field=name) from None
+    return values
+
+
+def replay(model, table, cycle, controls, options, fail_value) -> RunResult:
+    """Evaluate a given control sequence on the model: no optimisation (thesis chapter 5)."""
+    steps = table.steps
+    values = dict(controls) if isinstance(controls, Mapping) else read_controls(controls, model, steps)
+    exo = exogenous_values(model, cycle)
+    inputs = {**exo, **{k: np.asarray(v, dtype=float) for k, v in values.items()}}
+    out = model.evaluate(inputs)
+    feasible = np.ones(steps, dtype=bool)
+    for component in model.topology.instances.values():
+        for limit in component.limits():
+            margin = np.asarray(limit.margin(*(out[component.dotted(i)] for i in limit.inputs)))
+            feasible &= margin >= -1e-9
+    for name in model.variables:
+        feasible &= np.isfinite(out[name])
+    cont, disc = dynamic_programme.state_specs(table, options)
+    states: dict[str, np.ndarray] = {}
+    for spec in (cont, disc):
+        if spec is None:
+            continue
+        x = np.empty(steps + 1)
+        x[0] = spec.initial if spec.initial is not None else spec.state.choices[0]
+        for t in range(steps):
+            args = [out[spec.component.dotted(i)][t] for i in spec.state.inputs]
+            nxt = float(spec.transition(np.asarray(x[t]), table.dt_s, *args))
+            if not np.isfinite(nxt):
+                feasible[t] = False
+                nxt = x[t]
+            x[t + 1] = nxt
+        states[spec.name] = x
+    base = dict(topology=model.topology.name, cycle=cycle.name, distance_km=cycle.distance_km)
+    total = 0.0
+    for component in model.topology.instances.values():
+        for cost in component.costs():
+            total += float(np.sum(out[component.dotted(cost.rate)]) * table.dt_s)
+    state_report = {n: {"initial": float(v[0]), "final": float(v[-1])} for n, v in states.items()}
+    missed = np.flatnonzero(~feasible)
+    if missed.size:
+        return RunResult(**base, status=MISSING_ENTRIES, score=missing_score(missed.size, steps, fail_value),
+                         states=state_report, missed_steps=[int(s) for s in missed], model=model, table=table,
+                         costs=cost_report(model, table, cycle, total),
+                         message=f"the replayed controls are infeasible at steps {_ranges(missed)}")
+    solution = dynamic_programme.DPSolution("ok", total, np.zeros(steps, dtype=int), states, np.zeros(steps),
+                                            total, 0.0, 0.0)
+    result = _score(model, table, cycle, solution, options, fail_value)
+    result.series = evaluate_series(model, cycle, {**exo, **values}, states)
+    return result

@@ -1,0 +1,91 @@
+"""A simple causal energy-management rule to compare the dynamic programme against.
+
+Equivalent-consumption rule (ECMS with one constant equivalence factor): at every step, among
+the controls feasible at the actual state, take the one that minimises
+
+    stage cost - s * w * (x_next - x)
+
+where ``w`` prices a unit of the state in cost units (``dSOCtoGas``, eq. 6.3) and ``s`` is one
+number for the whole cycle, found by bisection so that the run ends on the state's target. It
+looks only at the present step (no knowledge of the future), as a rule-based controller does;
+the dynamic programme, which sees the whole cycle, can never do worse on the same model.
+"""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+
+from .dp import DPOptions, Problem
+from .errors import InputError
+from .run import state_penalty_weights
+from .table import LookupTable
+
+
+def _simulate(problem: Problem, factor: float, weight: float):
+    x = float(problem.cont.initial)
+    combos = np.empty(len(problem.steps), dtype=np.int64)
+    for t, step in enumerate(problem.steps):
+        nxt = problem.next_continuous(step, np.array([x]))[0]
+        ok = np.isfinite(nxt) & (nxt >= problem.grid[0]) & (nxt <= problem.grid[-1])
+        if not ok.any():
+            return None, x
+        objective = np.where(ok, step.cost - factor * weight * (nxt - x), np.inf)
+        k = int(np.argmin(objective))
+        combos[t] = step.combos[k]
+        x = float(nxt[k])
+    return combos, x
+
+
+def ecms(table: LookupTable, options: DPOptions | None = None, *, iterations: int = 40):
+    """Controls chosen by the equivalent-consumption rule, charge-sustaining by bisection.
+
+    Returns ``(combinations per step, final state, equivalence factor)``.
+    """
+    options = options or DPOptions()
+    problem = Problem(table, options)
+    if problem.cont is None or problem.cont.target is None:
+        raise InputError("the equivalent-consumption rule needs a continuous state with a target")
+    weight = state_penalty_weights(table.model).get(problem.cont.name, 1.0)
+    target = problem.cont.target
+    low, high = 0.0, 10.0  # a larger factor makes charging cheaper, so the final state rises with it
+    best = None
+    for _ in range(iterations):
+        factor = 0.5 * (low + high)
+        combos, final = _simulate(problem, factor, weight)
+        if combos is None:
+            final = problem.grid[0] if final < target else problem.grid[-1]
+        else:
+            if best is None or abs(final - target) < abs(best[1] - target):
+                best = (combos, final, factor)
+        if final < target:
+            low = factor
+        else:
+            high = factor
+        if best is not None and abs(best[1] - target) < 0.2 * options.tolerance:
+            break
+    if best is None:
+        raise InputError("the equivalent-consumption rule found no feasible trajectory")
+    return best
+
+
+def controls_from_combinations(table: LookupTable, combos: np.ndarray) -> dict[str, np.ndarray]:
+    """Physical control values per step of a sequence of table combinations."""
+    steps = np.arange(table.steps)
+    values = {}
+    for name, array in table.control_values.items():
+        rows = np.zeros(table.steps, dtype=int) if array.shape[0] == 1 else steps
+        values[name] = array[rows, combos]
+    return values
+
+
+def write_controls(path: str | Path, time_s: np.ndarray, controls: dict[str, np.ndarray]) -> None:
+    """A control sequence as ``ashev run --controls`` reads it."""
+    names = list(controls)
+    with open(path, "w", newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(["time_s", *names])
+        for t, row in enumerate(zip(*(controls[n] for n in names))):
+            writer.writerow([f"{time_s[t]:g}", *(repr(float(v)) for v in row)])
