@@ -155,15 +155,16 @@ def run_command(topology, cycle_name, grid, controls, json_out, csv_out, plot_di
             click.echo(f"wrote {path}", err=True)
 
 
-@cli.command("ecms")
+@cli.command("rule")
 @click.argument("topology")
 @click.option("--cycle", "cycle_name", default=None, help="Cycle name or file (default: the topology's, else hwfet).")
+@click.option("--strategy", type=click.Choice(["thermostat", "ecms"]), default="thermostat", show_default=True)
 @click.option("--out", "out", required=True, type=click.Path(), help="Control sequence to write (CSV).")
-def ecms_command(topology: str, cycle_name: str | None, out: str) -> None:
-    """Write the controls of the equivalent-consumption rule (replay with ashev run --controls)."""
+def rule_command(topology: str, cycle_name: str | None, strategy: str, out: str) -> None:
+    """Write the controls of a causal rule (replay them with ashev run --controls)."""
     from .assembly import assemble
     from .run import dp_options, resolve_cycle
-    from .strategies import controls_from_combinations, ecms, write_controls
+    from .strategies import controls_from_combinations, ecms, thermostat, write_controls
     from .table import build_table, grid_settings
     from .topology import load_topology
 
@@ -173,9 +174,14 @@ def ecms_command(topology: str, cycle_name: str | None, out: str) -> None:
     if model.status != "ok":
         raise InputError(f"the topology has status {model.status}", file=topo.source)
     table = build_table(model, cycle, grid_settings(topo.spec.controls if topo.spec else {}, model, file=topo.source))
-    combos, final, factor = ecms(table, dp_options(topo))
+    if strategy == "ecms":
+        combos, final, factor = ecms(table, dp_options(topo))
+        detail = f"equivalence factor {factor:.4f}, "
+    else:
+        combos, final = thermostat(table, dp_options(topo))
+        detail = ""
     write_controls(out, cycle.time_s, controls_from_combinations(table, combos))
-    click.echo(f"wrote {out}: equivalence factor {factor:.4f}, final state {final:.5f}")
+    click.echo(f"wrote {out}: {strategy}, {detail}final state {final:.5f}")
 
 
 def main(argv: list[str] | None = None) -> int:

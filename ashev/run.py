@@ -42,7 +42,7 @@ GRID_TO_STORAGE_EFFICIENCY = 0.153  # power plant 20 %, transmission 85 %, charg
 PASS = "pass"
 NO_SOLUTION = "no_solution"
 MISSING_ENTRIES = "missing_entries"
-SOC_OFF_TARGET = "soc_off_target"
+OFF_TARGET = "soc_off_target"
 
 
 @dataclass
@@ -301,7 +301,7 @@ def _score(model, table, cycle, solution, options, fail_value) -> RunResult:
         violation = np.sum(np.maximum(state.lower - x, 0.0) + np.maximum(x - state.upper, 0.0))
         penalty += violation * weight
         off_target = off_target or violation > 0
-    status = SOC_OFF_TARGET if (off_target or solution.status == "off_target") else PASS
+    status = OFF_TARGET if (off_target or solution.status == "off_target") else PASS
     return RunResult(
         **base, status=status, score=solution.cost + penalty,
         costs=cost_report(model, table, cycle, solution.cost), states=states, model=model, table=table,

@@ -1,4 +1,17 @@
-"""A simple causal energy-management rule to compare the dynamic programme against.
+"""Simple causal energy-management rules to compare the dynamic programme against.
+
+Both look only at the present step and the actual state, as a rule-based controller does; the
+dynamic programme, which sees the whole cycle, should never do worse on the same model.
+
+Thermostat rule (:func:`thermostat`): a hysteresis band around the state's target.
+
+* above the band: the cheapest feasible control (use the stored energy freely);
+  among equally cheap controls always the one that ends nearest the target (brake rather
+  than recharge past it);
+* inside the band: the cheapest control that does not lower the state, else the one that
+  lowers it least;
+* below the band: the cheapest control that raises the state by at least ``charge_step``
+  (a fraction of the band per step), else the one that raises it most.
 
 Equivalent-consumption rule (ECMS with one constant equivalence factor): at every step, among
 the controls feasible at the actual state, take the one that minimises
@@ -6,9 +19,8 @@ the controls feasible at the actual state, take the one that minimises
     stage cost - s * w * (x_next - x)
 
 where ``w`` prices a unit of the state in cost units (``dSOCtoGas``, eq. 6.3) and ``s`` is one
-number for the whole cycle, found by bisection so that the run ends on the state's target. It
-looks only at the present step (no knowledge of the future), as a rule-based controller does;
-the dynamic programme, which sees the whole cycle, can never do worse on the same model.
+number for the whole cycle, found by bisection so that the run ends on the state's target. On
+steady cycles it comes within a fraction of a percent of the optimum.
 """
 
 from __future__ import annotations
@@ -69,6 +81,39 @@ def ecms(table: LookupTable, options: DPOptions | None = None, *, iterations: in
     if best is None:
         raise InputError("the equivalent-consumption rule found no feasible trajectory")
     return best
+
+
+def thermostat(table: LookupTable, options: DPOptions | None = None, *, band: float = 0.004,
+               charge_step: float = 0.1):
+    """Controls chosen by the thermostat rule. Returns ``(combinations per step, final state)``."""
+    options = options or DPOptions()
+    problem = Problem(table, options)
+    if problem.cont is None or problem.cont.target is None:
+        raise InputError("the thermostat rule needs a continuous state with a target")
+    target = problem.cont.target
+    x = float(problem.cont.initial)
+    combos = np.empty(len(problem.steps), dtype=np.int64)
+    for t, step in enumerate(problem.steps):
+        nxt = problem.next_continuous(step, np.array([x]))[0]
+        ok = np.isfinite(nxt) & (nxt >= problem.grid[0]) & (nxt <= problem.grid[-1])
+        if not ok.any():
+            raise InputError(f"the thermostat rule found no feasible control at step {t}")
+        change = np.where(ok, nxt - x, np.nan)
+        if x > target + band:
+            wanted = ok
+        elif x >= target - band:
+            wanted = ok & (change >= 0)
+        else:
+            wanted = ok & (change >= charge_step * band)
+        if wanted.any():
+            # Among equally cheap controls, the one that ends nearest the target.
+            tie_break = 1e-9 * np.abs(nxt - target)
+            k = int(np.argmin(np.where(wanted, step.cost + tie_break, np.inf)))
+        else:
+            k = int(np.nanargmax(change))
+        combos[t] = step.combos[k]
+        x = float(nxt[k])
+    return combos, x
 
 
 def controls_from_combinations(table: LookupTable, combos: np.ndarray) -> dict[str, np.ndarray]:

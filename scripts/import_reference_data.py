@@ -214,12 +214,51 @@ def battery(data: Path) -> None:
     })
 
 
+def battery_2010(data: Path) -> None:
+    table = rows(data / "battery_ocv_rint_ALT_2010Prius_pack_PowertrainDesign2.csv")
+    dump("battery_prius2010_6_5ah", {
+        "name": "battery_prius2010_6_5ah",
+        "type": "battery",
+        "description": "2010 Prius NiMH pack (28 prismatic modules, 201.6 V nominal, 6.5 Ah), whole-pack OCV and resistance",
+        "parameters": {
+            "soc": Flow(float(r["soc"]) for r in table),
+            "module_ocv_v": Flow(float(r["voc_pack_V"]) for r in table),
+            "module_discharge_resistance_ohm": Flow(float(r["r_dis_pack_ohm"]) for r in table),
+            "module_charge_resistance_ohm": Flow(float(r["r_chg_pack_ohm"]) for r in table),
+            "modules_in_series": 1,
+            "capacity_ah": 6.5,
+            "nominal_voltage_v": 201.6,
+            "module_min_voltage_v": 168.0,
+            "module_max_voltage_v": 252.0,
+            "coulombic_efficiency": 0.905,
+            "inverter_efficiency": 0.95,
+            "mass_kg": 35.7,
+        },
+        "sources": [
+            "Whole-pack OCV and charge/discharge resistance vs SOC (the 'module' fields hold the pack, modules_in_series 1): "
+            "GitHub huckl3b3rry87/Powertrain-Design2 @ 0ef9584f, Components/Battery_int.m ('Battery Parameters, "
+            "Chiao-Ting 10/10/2013'), citing T. Gray and M. Shirk, INL/EXT-13-28025 (2013), via "
+            "../shared/data/battery_ocv_rint_ALT_2010Prius_pack_PowertrainDesign2.csv. Caveats: no licence file in "
+            "that repository, values not checked against the INL report, and a comment there says the resistance "
+            "may have been scaled down by its author.",
+            "Capacity 6.5 Ah and 201.6 V nominal (168 cells): the source file and prius2004_ratings.yaml.",
+            "Voltage limits 168-252 V = 1.0-1.5 V per cell, the per-cell limits of ADVISOR ESS_NIMH6 (6-9 V per "
+            "six-cell module); coulombic efficiency 0.905 from ESS_NIMH6 (the source gives none).",
+            "Inverter efficiency 0.95: thesis eq. 3.14. Mass 35.70 kg: thesis Table 3.1.",
+            "Why it is the baseline of the shipped topologies: its discharge limit at the voltage limit is about "
+            "18 kW, the class of the Prius pack (~20 kW); the Insight-module pack of battery_nimh_6_5ah gives "
+            "only about 10 kW, too little for the UDDS launches of any of the baseline topologies.",
+        ],
+    })
+
+
 def main() -> None:
     data = Path(sys.argv[1] if len(sys.argv) > 1 else REPO.parent / "shared" / "data")
     engine(data)
     mg2(data)
     mg1(data)
     battery(data)
+    battery_2010(data)
 
 
 if __name__ == "__main__":

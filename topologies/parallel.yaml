@@ -9,7 +9,7 @@ instances:
   ice: {component: engine_57kw}
   gb: {component: gearbox_5speed}
   em: {component: motor_50kw}
-  bat: {component: battery_nimh_6_5ah}
+  bat: {component: battery_prius2010_6_5ah}
 nodes:
   rotational:
     - [fd.shaft, brake.disc, em.shaft, gb.flange_a]

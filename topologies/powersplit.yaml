@@ -10,7 +10,7 @@ instances:
   em: {component: motor_50kw}
   gen: {component: generator_30kw}
   psd: {component: planetary_78_30}
-  bat: {component: battery_nimh_6_5ah}
+  bat: {component: battery_prius2010_6_5ah}
 nodes:
   rotational:
     - [fd.shaft, brake.disc, em.shaft, psd.ring]

@@ -8,7 +8,7 @@ instances:
   ice: {component: engine_57kw}
   em: {component: motor_50kw}
   gen: {component: generator_30kw}
-  bat: {component: battery_nimh_6_5ah}
+  bat: {component: battery_prius2010_6_5ah}
 nodes:
   rotational:
     - [fd.shaft, brake.disc, em.shaft]

@@ -1,0 +1,177 @@
+"""The dynamic programme against exhaustive enumeration of every control sequence."""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from ashev import State
+from ashev.dp import DPOptions, Problem, solve
+
+
+class Storage:
+    """A test state owner: the state moves by ``input * step`` (``exact``: snapped to the grid)."""
+
+    def __init__(self, name="s", lower=0.0, upper=1.0, initial=0.5, target=0.5, step=0.1, exact=True):
+        self.name = name
+        self._state = State("x", "-", lower, upper, initial, target, ("u",), self.transition)
+        self.step, self.exact = step, exact
+
+    def dotted(self, local):
+        return f"{self.name}.{local}"
+
+    def transition(self, x, dt, u):
+        nxt = np.asarray(x) + np.asarray(u) * self.step
+        return np.round(nxt / self.step) * self.step if self.exact else nxt
+
+    def states(self):
+        return [self._state]
+
+
+class Gear:
+    """A discrete test state: the chosen gear, at most one gear change per step."""
+
+    def __init__(self, n=3):
+        self.name = "g"
+        self.n = n
+
+    def dotted(self, local):
+        return f"g.{local}"
+
+    def transition(self, gear, dt, choice):
+        return np.where(np.abs(np.asarray(choice) - np.asarray(gear)) <= 1, np.asarray(choice, dtype=float), np.nan)
+
+    def states(self):
+        return [State("gear", "-", 0, self.n - 1, 0.0, None, ("choice",), self.transition,
+                      choices=tuple(float(i) for i in range(self.n)))]
+
+
+@dataclass
+class FakeTable:
+    """What the dynamic programme reads of a lookup table."""
+
+    model: object
+    feasible: np.ndarray
+    costs: dict
+    state_inputs: dict
+    dt_s: float = 1.0
+    extra: dict = field(default_factory=dict)
+
+    @property
+    def steps(self):
+        return self.feasible.shape[0]
+
+
+def make_table(components, rng, steps, inputs, costs=None, infeasible=0.2):
+    combos = list(itertools.product(*inputs.values()))
+    feasible = rng.random((steps, len(combos))) > infeasible
+    cost = rng.uniform(0.0, 10.0, (steps, len(combos))) if costs is None else costs
+    state_inputs = {}
+    for (owner, name), column in zip(inputs, zip(*combos)):
+        state_inputs.setdefault(owner, {})[name] = np.tile(np.array(column, dtype=float), (steps, 1))
+    model = SimpleNamespace(topology=SimpleNamespace(instances={c.name: c for c in components}))
+    return FakeTable(model, feasible, {"c": cost}, state_inputs), combos
+
+
+def enumerate_best(table, combos, step_of, x0, target, tol, lower, upper, gear0=None):
+    """Exhaustive search over every sequence of combinations."""
+    best = np.inf
+    n = len(combos)
+    for sequence in itertools.product(range(n), repeat=table.steps):
+        x, g, total, ok = x0, gear0, 0.0, True
+        for t, k in enumerate(sequence):
+            if not table.feasible[t, k]:
+                ok = False
+                break
+            x, g, valid = step_of(x, g, combos[k])
+            if not valid or x < lower - 1e-12 or x > upper + 1e-12:
+                ok = False
+                break
+            total += table.costs["c"][t, k]
+        if ok and abs(x - target) <= tol + 1e-12 and total < best:
+            best = total
+    return best
+
+
+def test_one_state_on_grid_equals_enumeration():
+    rng = np.random.default_rng(7)
+    storage = Storage()
+    table, combos = make_table([storage], rng, 5, {("s.x", "s.u"): [-2, -1, 0, 1, 2]})
+    solution = Problem(table, DPOptions(grid={"s.x": 11}, tolerance=1e-9)).solve()
+
+    def step_of(x, g, combo):
+        return round((x + combo[0] * 0.1) / 0.1) * 0.1, g, True
+
+    best = enumerate_best(table, combos, step_of, 0.5, 0.5, 1e-9, 0.0, 1.0)
+    assert np.isfinite(best)
+    assert solution.status == "ok"
+    assert solution.cost == pytest.approx(best, abs=1e-12)
+    assert solution.cost_to_go == pytest.approx(best, abs=1e-12)
+    assert abs(solution.states["s.x"][-1] - 0.5) < 1e-9
+
+
+def test_continuous_and_discrete_state_on_grid_equal_enumeration():
+    rng = np.random.default_rng(11)
+    storage, gear = Storage(), Gear()
+    table, combos = make_table(
+        [storage, gear], rng, 4, {("s.x", "s.u"): [-1, 0, 1], ("g.gear", "g.choice"): [0, 1, 2]}, infeasible=0.1
+    )
+    solution = Problem(table, DPOptions(grid={"s.x": 11}, tolerance=1e-9)).solve()
+
+    def step_of(x, g, combo):
+        u, choice = combo
+        return round((x + u * 0.1) / 0.1) * 0.1, choice, abs(choice - g) <= 1
+
+    best = enumerate_best(table, combos, step_of, 0.5, 0.5, 1e-9, 0.0, 1.0, gear0=0)
+    assert np.isfinite(best)
+    assert solution.status == "ok"
+    assert solution.cost == pytest.approx(best, abs=1e-12)
+    gears = solution.states["g.gear"]
+    assert gears[0] == 0 and np.all(np.abs(np.diff(gears)) <= 1)
+
+
+def test_off_grid_forward_cost_is_within_tolerance_of_the_enumerated_optimum():
+    # Moves of 0.037 land between grid points; the terminal window is 0.02 wide each way.
+    rng = np.random.default_rng(3)
+    storage = Storage(step=0.037, exact=False)
+    costs = rng.uniform(1.0, 10.0, (5, 5))
+    table, combos = make_table([storage], rng, 5, {("s.x", "s.u"): [-2, -1, 0, 1, 2]}, costs=costs, infeasible=0.1)
+
+    def step_of(x, g, combo):
+        return x + combo[0] * 0.037, g, True
+
+    best = enumerate_best(table, combos, step_of, 0.5, 0.5, 0.02, 0.0, 1.0)
+    solution = Problem(table, DPOptions(grid={"s.x": 401}, tolerance=0.02)).solve()
+    assert solution.status == "ok"
+    assert abs(solution.states["s.x"][-1] - 0.5) <= 0.02 + 1e-12
+    # Stated tolerance: the forward-simulated cost is within 1 % of the exhaustive optimum.
+    assert best - 1e-9 <= solution.cost <= best * 1.01
+
+
+def test_boundary_lines_keep_a_narrow_terminal_window_reachable():
+    # Off-grid moves and a window much narrower than a grid cell: without boundary lines the
+    # cell around the target would be lost at the last step and nothing would be feasible.
+    rng = np.random.default_rng(5)
+    storage = Storage(step=0.0213, exact=False)
+    table, combos = make_table([storage], rng, 4, {("s.x", "s.u"): [-1, 0, 1]}, infeasible=0.0)
+
+    def step_of(x, g, combo):
+        return x + combo[0] * 0.0213, g, True
+
+    best = enumerate_best(table, combos, step_of, 0.5, 0.5, 1e-6, 0.0, 1.0)
+    solution = Problem(table, DPOptions(grid={"s.x": 21}, tolerance=1e-6)).solve()
+    assert solution.status == "ok"
+    assert solution.cost == pytest.approx(best, rel=1e-12)
+
+
+def test_unreachable_target_falls_back_to_a_free_end():
+    rng = np.random.default_rng(1)
+    storage = Storage(initial=0.5, target=0.9)
+    table, _ = make_table([storage], rng, 2, {("s.x", "s.u"): [-1, 0, 1]}, infeasible=0.0)
+    solution = solve(table, DPOptions(grid={"s.x": 11}, tolerance=1e-9, terminal_weight={"s.x": 1e3}))
+    assert solution.status == "off_target"
+    assert solution.states["s.x"][-1] == pytest.approx(0.7)  # as close as two steps get

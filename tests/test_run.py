@@ -1,0 +1,151 @@
+"""``ashev run``: optimal energy management, scores, replay, outputs."""
+
+from __future__ import annotations
+
+import csv
+import json
+
+import numpy as np
+import pytest
+
+import ashev
+from ashev.cli import main
+from ashev.run import MISSING_ENTRIES, NO_SOLUTION, PASS, run, state_penalty_weights
+from ashev.strategies import controls_from_combinations, thermostat, write_controls
+
+GRID = {"bat.soc": 401}
+
+
+@pytest.fixture(scope="module")
+def results():
+    """Every shipped topology on HWFET and UDDS (shared by the tests below)."""
+    return {(t, c): run(t, c, grid=GRID) for t in ("powersplit", "parallel", "series") for c in ("hwfet", "udds")}
+
+
+@pytest.mark.parametrize("topology", ["powersplit", "parallel", "series"])
+@pytest.mark.parametrize("cycle", ["hwfet", "udds"])
+def test_charge_sustaining_runs(results, topology, cycle):
+    result = results[(topology, cycle)]
+    assert result.status == PASS, result.message
+    soc = result.states["bat.soc"]
+    assert soc["initial"] == 0.6 and abs(soc["final"] - 0.6) <= 0.005
+    assert 100 < result.costs["fuel_g"] < 1000
+    series = result.series["bat.soc"]
+    assert series.min() >= 0.4 - 1e-9 and series.max() <= 0.8 + 1e-9
+    assert result.score >= result.costs["fuel_g"]
+
+
+@pytest.mark.parametrize("topology", ["powersplit", "parallel", "series"])
+def test_dp_is_never_worse_than_the_thermostat_rule(results, topology, tmp_path):
+    result = results[(topology, "hwfet")]
+    combos, final = thermostat(result.table)
+    assert abs(final - 0.6) <= 0.005  # the rule is charge sustaining too
+    path = tmp_path / "controls.csv"
+    write_controls(path, np.asarray(result.table.cycle.time_s), controls_from_combinations(result.table, combos))
+    replayed = run(topology, "hwfet", controls=path)
+    assert replayed.status in ("pass", "soc_off_target")
+    assert result.score <= replayed.score
+    # Replaying the DP's own controls reproduces its fuel.
+    own = run(topology, "hwfet", controls={k: result.series[k] for k in result.model.controls})
+    assert own.costs["fuel_g"] == pytest.approx(result.costs["fuel_g"], rel=1e-9)
+
+
+def test_penalty_weight_is_dsoc_to_gas():
+    model = ashev.assemble(ashev.load_topology("powersplit"))
+    # 3600 s * 6.5 Ah * 201.6 V / (42.6 kJ/g * 0.153)
+    assert state_penalty_weights(model)["bat.soc"] == pytest.approx(3600 * 6.5 * 201.6 / (42.6e3 * 0.153))
+
+
+def test_a_cycle_the_components_cannot_follow_is_missing_entries():
+    topology = ashev.load_topology("series")
+    spec = topology.spec.model_dump()
+    spec["instances"]["em"]["scale"] = 0.4
+    result = run(ashev.topology_from_dict(spec), "us06_segment", grid=GRID)
+    assert result.status == MISSING_ENTRIES
+    missed = len(result.missed_steps)
+    assert missed > 0 and result.score == pytest.approx(4000 * 0.66 + 4000 * 0.33 * missed / 85)
+    assert "steps" in result.message and str(result.missed_steps[0]) in result.message
+
+
+def test_no_solution_scores_the_fail_value():
+    topology = ashev.topology_from_dict({
+        "instances": {"fd": {"component": "final_drive_3_93"}, "brake": {"component": "friction_brake"},
+                      "psd": {"component": "planetary_78_30"}},
+        "nodes": {"rotational": [["fd.shaft", "brake.disc", "psd.ring"], ["psd.sun", "psd.carrier"]]},
+    })
+    result = run(topology, "hwfet")
+    assert result.status == NO_SOLUTION and result.score == 4000
+
+
+def test_accessory_load_costs_fuel():
+    base = run("series", "us06_segment", grid=GRID)
+    # The baseline series cannot follow this segment; use HWFET's first 200 s instead.
+    from ashev.cycles import load_cycle
+
+    cycle = load_cycle("hwfet").window(0, 200)
+    plain = run("series", cycle, grid=GRID)
+    loaded = run("series", cycle, grid=GRID, accessory_w=1500.0)
+    assert base.status == MISSING_ENTRIES
+    assert plain.status == loaded.status == PASS
+    assert loaded.costs["fuel_g"] > plain.costs["fuel_g"] + 1.0
+    assert loaded.model.parameters["bus.load_w"] == 1500.0
+
+
+def test_gear_as_a_state_limits_shifts():
+    spec = ashev.load_topology("parallel").spec.model_dump()
+    spec["instances"]["gb"]["overrides"] = {"shift_limit": 1}
+    from ashev.cycles import load_cycle
+
+    result = run(ashev.topology_from_dict(spec), load_cycle("hwfet").window(0, 300), grid=GRID)
+    assert result.status == PASS
+    gears = result.series["gb.gear"]
+    assert np.all(np.abs(np.diff(gears)) <= 1)
+    ratios = result.series["gb.ratio"]
+    assert set(np.round(ratios, 6)) <= set(np.round((3.32, 2.0, 1.36, 1.01, 0.82), 6))
+
+
+def test_cli_json_csv_and_plots(tmp_path, capsys):
+    out = tmp_path / "result.json"
+    series = tmp_path / "series.csv"
+    plots = tmp_path / "plots"
+    args = ["run", "parallel", "--cycle", "hwfet", "--grid", "bat.soc=201",
+            "--json", str(out), "--csv", str(series), "--plot", str(plots)]
+    assert main(args) == 0
+    text = capsys.readouterr().out
+    assert "fuel_g" in text and "status: pass" in text
+    data = json.loads(out.read_text())
+    for key in ("status", "score", "distance_km", "costs", "states", "timing_s"):
+        assert key in data
+    assert set(data["costs"]) >= {"fuel_g", "fuel_l_per_100km"}
+    assert data["states"]["bat.soc"]["initial"] == 0.6
+    assert isinstance(data["timing_s"], float)
+    with open(series) as handle:
+        rows = list(csv.DictReader(handle))
+    assert len(rows) == 765
+    assert {"time_s", "speed_m_per_s", "ice.shaft.torque", "gb.ratio", "bat.soc", "ice.fuel_rate"} <= set(rows[0])
+    fuel = sum(float(r["ice.fuel_rate"]) for r in rows)
+    assert fuel == pytest.approx(data["costs"]["fuel_g"], rel=1e-6)
+    files = {p.name for p in plots.iterdir()}
+    assert {"trajectory.png", "ice_map.png", "discrete_controls.png"} <= files  # the engine plugin's hook
+
+
+def test_bad_grid_and_bad_controls_file(tmp_path, capsys):
+    assert main(["run", "series", "--grid", "bat.soc=lots"]) == 2
+    assert "--grid" in capsys.readouterr().err
+    bad = tmp_path / "controls.csv"
+    bad.write_text("time_s,ice.shaft.torque\n0,1\n")
+    assert main(["run", "series", "--cycle", "hwfet", "--controls", str(bad)]) == 2
+    err = capsys.readouterr().err
+    assert str(bad) in err and "missing control column" in err
+
+
+def test_settings_from_the_topology_file(write_yaml):
+    from pathlib import Path
+
+    text = Path(ashev.load_topology("series").source).read_text()
+    path = write_yaml(text + "cycle: us06\ndp:\n  grid: {bat.soc: 101}\n  tolerance: 0.004\n")
+    result = run(path)
+    assert result.cycle == "us06"
+    bad = write_yaml(text + "dp:\n  grids: 3\n", name="bad.yaml")
+    with pytest.raises(ashev.InputError, match="dp"):
+        run(bad)
