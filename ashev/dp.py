@@ -22,6 +22,7 @@ import time
 from dataclasses import dataclass, field
 from typing import Any, Callable, Mapping
 
+import numba
 import numpy as np
 
 from . import dp_kernel
@@ -302,13 +303,27 @@ class Problem:
             from tqdm import tqdm
 
             iterator = tqdm(iterator, total=T, desc="dynamic programme", delay=1.0, leave=False)
+        chunks = min(max(1, n // 256), 2 * numba.get_num_threads())
         for t in iterator:
             step = self.steps[t]
             # Controls by row: a transition that returns a transposed view costs no copy here.
             nxt = np.ascontiguousarray(self.next_continuous(step, self.grid).T)
             nd = self.next_discrete(step)
             lbx, lbJ, ubx, ubJ = bounds[t + 1]
-            dp_kernel.backward_step(J[t + 1], lbx, lbJ, ubx, ubJ, self.x0, self.h, nxt, step.cost, nd, J[t])
+            m = step.combos.size
+            shift, first, last = np.empty(m), np.empty(m, dtype=np.int64), np.empty(m, dtype=np.int64)
+            dp_kernel.classify_shifts(nxt, self.grid, shift, first, last)
+            cost = step.cost
+            if G == 1 and m > 1 and dp_kernel.non_increasing(J[t + 1, 0], lbx[0], ubx[0], lbJ[0], ubJ[0],
+                                                              self.x0, self.h):
+                keep = np.empty(m, dtype=np.bool_)
+                dp_kernel.prune_dominated(cost, shift, first, last, self.x0, self.h, lbx[0], ubx[0], keep)
+                if not keep.all():
+                    nxt, cost = nxt[keep], cost[keep]
+                    shift, first, last = shift[keep], first[keep], last[keep]
+            kept_nd = nd if cost.size == m else nd[:, keep]
+            dp_kernel.backward_step(J[t + 1], lbx, lbJ, ubx, ubJ, self.x0, self.h, nxt, cost, kept_nd, J[t],
+                                    shift, first, last, chunks)
             bounds[t] = self.boundaries(step, nd, J[t], J[t + 1], bounds[t + 1])
         backward_s = time.perf_counter() - start
         start = time.perf_counter()

@@ -63,8 +63,112 @@ def interpolate(J, g, x, x0, h, inv_h, n, lbx, lbJ, ubx, ubJ):
     return value if value < LIMIT else BIG
 
 
+@njit(cache=True, inline="always")
+def _fast_range(lo, hi, x0, h, inv_h):
+    """Where plain grid interpolation is exact: from the first to the last grid point inside
+    the feasible range (a boundary line lying on a grid point needs no special cell)."""
+    t_lo = (lo - x0) * inv_h
+    j = math.floor(t_lo + 1e-9)
+    lo_fast = lo if abs(t_lo - j) <= 1e-9 else x0 + (j + 1) * h
+    t_hi = (hi - x0) * inv_h
+    j = math.floor(t_hi + 1e-9)
+    hi_fast = hi if abs(t_hi - j) <= 1e-9 else x0 + j * h
+    return lo_fast, hi_fast
+
+
 @njit(cache=True, parallel=True)
-def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, next_state, cost, next_discrete, J_out):
+def classify_shifts(next_state, grid, shift, first, last):
+    """For every control, whether its next states are the grid shifted by one constant over one
+    run of feasible grid points (then ``shift[k]``, ``first[k]``, ``last[k]``), else
+    ``first[k] = -1``. Such controls are evaluated by the contiguous shift kernel."""
+    M, n = next_state.shape
+    for k in prange(M):
+        row = next_state[k]
+        a = 0
+        while a < n and not (row[a] == row[a]):
+            a += 1
+        b = n - 1
+        while b >= a and not (row[b] == row[b]):
+            b -= 1
+        if a > b:
+            first[k] = -1
+            continue
+        d = row[a] - grid[a]
+        ok = True
+        for i in range(a, b + 1):
+            x = row[i]
+            if not (x == x) or abs((x - grid[i]) - d) > 1e-14:
+                ok = False
+                break
+        if ok:
+            shift[k] = d
+            first[k] = a
+            last[k] = b
+        else:
+            first[k] = -1
+
+
+@njit(cache=True)
+def non_increasing(J, lo, hi, lo_J, hi_J, x0, h):
+    """Whether the cost-to-go of one slice never rises with the state over [lo, hi]."""
+    n = J.shape[0]
+    inv_h = 1.0 / h
+    lo_fast, hi_fast = _fast_range(lo, hi, x0, h, inv_h)
+    a = int(round((lo_fast - x0) * inv_h))
+    b = int(round((hi_fast - x0) * inv_h))
+    for j in range(a, b):
+        if J[j + 1] > J[j] + 1e-12 * max(1.0, abs(J[j])):
+            return False
+    if lo < lo_fast and lo_J < J[a] - 1e-12 * max(1.0, abs(J[a])):
+        return False
+    if hi > hi_fast and hi_J > J[b] + 1e-12 * max(1.0, abs(J[b])):
+        return False
+    return True
+
+
+@njit(cache=True)
+def prune_dominated(cost, shift, first, last, x0, h, lo, hi, keep):
+    """Drop controls that another control beats at every state (exact, given a cost-to-go that
+    never rises with the state, which the caller has checked).
+
+    Control ``a`` dominates ``b`` when both move every state by a constant (``shift``,
+    feasible on grid points ``first..last``), ``a`` costs no more, moves the state at least as
+    high, is feasible wherever ``b`` reaches the feasible range, and stays below ``hi`` there.
+    Then ``cost_a + J(x + shift_a) <= cost_b + J(x + shift_b)`` at every such state.
+    """
+    M = cost.shape[0]
+    order = np.argsort(cost, kind="mergesort")
+    kept = np.empty(M, dtype=np.int64)
+    n_kept = 0
+    for r in range(M):
+        b = order[r]
+        keep[b] = True
+        if first[b] < 0:
+            continue
+        # Grid points from which b lands inside [lo, hi]: b is useful only there.
+        i_lo = first[b]
+        i_hi = last[b]
+        while i_lo <= i_hi and x0 + i_lo * h + shift[b] < lo - 1e-12:
+            i_lo += 1
+        while i_hi >= i_lo and x0 + i_hi * h + shift[b] > hi + 1e-12:
+            i_hi -= 1
+        if i_lo > i_hi:
+            keep[b] = False  # lands outside the feasible range everywhere
+            continue
+        for q in range(n_kept):
+            a = kept[q]
+            if (shift[a] >= shift[b] and first[a] <= i_lo and last[a] >= i_hi
+                    and x0 + i_hi * h + shift[a] <= hi - 1e-12 and cost[a] <= cost[b]):
+                keep[b] = False
+                break
+        if keep[b]:
+            kept[n_kept] = b
+            n_kept += 1
+
+
+@njit(cache=True, parallel=True)
+def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, next_state, cost, next_discrete, J_out, shift, first, last,
+                  chunks):
     """One backward step for every discrete state and grid point.
 
     ``next_state[k, i]``: continuous state after control ``k`` from grid point ``i``, NaN
@@ -73,13 +177,16 @@ def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, next_state, cost, next_disc
     ``gi``, -1 if not allowed. ``lbx``/``ubx`` bound the feasible range of each slice (the
     grid's ends when it has no boundary line) and ``lbJ``/``ubJ`` are the costs there.
 
-    Cells without a boundary line take a branch-free linear interpolation; the one or two
-    cells per slice that hold a boundary line take :func:`interpolate`.
+    Grid points are split into ``chunks`` blocks, one thread each (a few per thread; tiny
+    blocks cost more in loop set-up than they gain). Controls that :func:`classify_shifts` found to move every state by one constant take the
+    shift loop; the others take plain grid interpolation, and the few states that land in a
+    cell holding a boundary line, or past a bound by rounding only, take a second pass through
+    :func:`interpolate`.
     """
     G, n = J_out.shape
     M = cost.shape[0]
     inv_h = 1.0 / h
-    chunks = 64 if n >= 256 else 1
+    top = n - 1 - 1e-9
     for gi in range(G):
         for c in prange(chunks):
             i0 = c * n // chunks
@@ -92,25 +199,53 @@ def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, next_state, cost, next_disc
                 ck = cost[k]
                 lo = lbx[g2]
                 hi = ubx[g2]
-                jlo = int((lo - x0) * inv_h)
-                jhi = int((hi - x0) * inv_h)
+                lo_fast, hi_fast = _fast_range(lo, hi, x0, h, inv_h)
                 row = next_state[k]
+                J = J_next[g2]
+                if first[k] >= 0:
+                    # Next state = grid point + constant: a fixed cell offset and weight, so the
+                    # loop reads the cost-to-go contiguously and never the next states.
+                    d = shift[k]
+                    offset = math.floor(d * inv_h)
+                    w = d * inv_h - offset
+                    a0 = max(i0, first[k])
+                    a1 = min(i1, last[k] + 1)
+                    for i in range(a0, a1):
+                        x = x0 + i * h + d
+                        j = i + offset
+                        if (x >= lo_fast) and (x <= hi_fast) and j >= 0 and j < n - 1:
+                            value = ck + J[j] + w * (J[j + 1] - J[j])
+                            if value < best[i - i0]:
+                                best[i - i0] = value
+                        elif (x >= lo - 1e-12) and (x <= hi + 1e-12):
+                            value = ck + interpolate(J_next, g2, row[i], x0, h, inv_h, n, lbx, lbJ, ubx, ubJ)
+                            if value < best[i - i0]:
+                                best[i - i0] = value
+                    continue
+                special = 0
                 for i in range(i0, i1):
                     x = row[i]
                     t = (x - x0) * inv_h
-                    if x >= lo and x <= hi:
-                        j = int(t)
-                        if j > jlo and j < jhi:
-                            a = J_next[g2, j]
-                            value = ck + a + (t - j) * (J_next[g2, j + 1] - a)
-                        else:
+                    if not (t >= 0.0):  # below the grid, or NaN
+                        t = 0.0
+                    if t > top:
+                        t = top
+                    j = int(t)
+                    a = J[j]
+                    value = ck + a + (t - j) * (J[j + 1] - a)
+                    inside = (x >= lo_fast) and (x <= hi_fast)
+                    if not inside and (x >= lo - 1e-12) and (x <= hi + 1e-12):
+                        special += 1
+                    candidate = value if inside else BIG
+                    b = best[i - i0]
+                    best[i - i0] = candidate if candidate < b else b
+                if special:
+                    for i in range(i0, i1):
+                        x = row[i]
+                        if (x >= lo - 1e-12) and (x <= hi + 1e-12) and not ((x >= lo_fast) and (x <= hi_fast)):
                             value = ck + interpolate(J_next, g2, x, x0, h, inv_h, n, lbx, lbJ, ubx, ubJ)
-                    elif x == x:  # a bound missed by rounding only is handled there
-                        value = ck + interpolate(J_next, g2, x, x0, h, inv_h, n, lbx, lbJ, ubx, ubJ)
-                    else:
-                        continue
-                    if value < best[i - i0]:
-                        best[i - i0] = value
+                            if value < best[i - i0]:
+                                best[i - i0] = value
             for i in range(i0, i1):
                 v = best[i - i0]
                 J_out[gi, i] = v if v < LIMIT else BIG

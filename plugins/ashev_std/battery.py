@@ -93,6 +93,46 @@ def _soc_table(soc, voc, rd, rc, p_dis, p_chg, power, dt_s, eta_inv, eta_c, capa
                     out[k, i] = soc[i] - (eta_c if current < 0 else 1.0) * current * per_ah
 
 
+@njit(cache=True)
+def _pack_properties(soc, table_soc, ocv, r_dis, r_chg, v_min, v_max, eta_inv, out):
+    """OCV, resistances and bus-side power limits (with 1e-9 W slack) at each ``soc``:
+    rows of ``out`` are voc, r_dis, r_chg, p_dis, p_chg."""
+    for i in range(soc.shape[0]):
+        voc = np.interp(soc[i], table_soc, ocv)
+        rd = np.interp(soc[i], table_soc, r_dis)
+        rc = np.interp(soc[i], table_soc, r_chg)
+        limit = v_min * max(voc - v_min, 0.0) / rd
+        matched = voc * voc / (4.0 * rd)
+        out[0, i] = voc
+        out[1, i] = rd
+        out[2, i] = rc
+        out[3, i] = min(limit, matched) * eta_inv + 1e-9
+        out[4, i] = v_max * max(v_max - voc, 0.0) / rc / eta_inv + 1e-9
+
+
+@njit(cache=True)
+def _soc_pairs(soc, power, props, dt_s, eta_inv, eta_c, capacity_ah, fixed_voltage, out):
+    """``soc_change`` for pairs ``(soc[i], power[i])``, ``props`` from ``_pack_properties``."""
+    per_ah = dt_s / (3600.0 * capacity_ah)
+    for i in range(soc.shape[0]):
+        p = power[i]
+        voc, rd, rc, p_dis, p_chg = props[0, i], props[1, i], props[2, i], props[3, i], props[4, i]
+        if not (p <= p_dis and -p <= p_chg):
+            out[i] = np.nan
+            continue
+        q = p / eta_inv if p > 0 else p * eta_inv
+        if fixed_voltage > 0:
+            current = q / fixed_voltage
+        else:
+            r = rc if q < 0 else rd
+            disc = voc * voc - 4.0 * r * q
+            if disc < 0:
+                out[i] = np.nan
+                continue
+            current = (voc - math.sqrt(disc)) / (2.0 * r)
+        out[i] = soc[i] - (eta_c if current < 0 else 1.0) * current * per_ah
+
+
 class Battery(Component):
     type_name = "battery"
     description = "Battery equivalent circuit: OCV and resistance vs SOC; SOC as a state"
@@ -153,43 +193,44 @@ class Battery(Component):
         """
         soc = np.asarray(soc, dtype=float)
         power = np.asarray(terminal_power, dtype=float)
-        if soc.ndim == 2 and soc.shape[1] == 1 and power.ndim == 2 and power.shape[0] == 1:
-            return self._soc_grid(soc[:, 0], power[0], dt_s, fixed_voltage)
-        if fixed_voltage is None:
-            current = self.cell_current(terminal_power, soc)
-        else:
-            current = self.cell_power(terminal_power) / fixed_voltage
-        charge_eff = np.where(current < 0, self.parameters.coulombic_efficiency, 1.0)
-        new_soc = soc - charge_eff * current * dt_s / (3600.0 * self.capacity_ah())
-        discharge, charge = self.power_limits(soc)
-        within = (terminal_power <= discharge + 1e-9) & (-np.asarray(terminal_power) <= charge + 1e-9)
-        return np.where(within, new_soc, np.nan)
-
-    def _grid_properties(self, soc: np.ndarray) -> tuple[np.ndarray, ...]:
-        """OCV, resistances and power limits on a state grid (the last grid is kept)."""
-        cached = getattr(self, "_grid_cache", None)
-        if cached is not None and cached[0].shape == soc.shape and np.array_equal(cached[0], soc):
-            return cached
-        discharge, charge = self.power_limits(soc)
-        properties = (
-            soc.copy(), self.ocv(soc), self.resistance(soc, False), self.resistance(soc, True),
-            discharge + 1e-9, charge + 1e-9,
-        )
-        if soc.size >= 64:  # a state grid, asked for again at every step; not a handful of points
-            self._grid_cache = properties
-        return properties
-
-    def _soc_grid(self, soc, power, dt_s, fixed_voltage):
-        """The (states x powers) table of ``soc_change`` that the dynamic programme asks for."""
         p = self.parameters
-        grid, voc, rd, rc, p_dis, p_chg = self._grid_properties(np.ascontiguousarray(soc, dtype=float))
-        out = np.empty((power.size, soc.size))
-        _soc_table(
-            grid, voc, rd, rc, p_dis, p_chg, np.ascontiguousarray(power, dtype=float), float(dt_s),
-            p.inverter_efficiency, p.coulombic_efficiency, self.capacity_ah(),
-            float(fixed_voltage) if fixed_voltage else -1.0, out,
+        voltage = float(fixed_voltage) if fixed_voltage else -1.0
+        if soc.ndim == 2 and soc.shape[1] == 1 and power.ndim == 2 and power.shape[0] == 1:
+            # The dynamic programme's (states x controls) table.
+            grid = np.ascontiguousarray(soc[:, 0])
+            props = self._properties(grid)
+            out = np.empty((power.shape[1], grid.size))
+            _soc_table(grid, props[0], props[1], props[2], props[3], props[4], np.ascontiguousarray(power[0]),
+                       float(dt_s), p.inverter_efficiency, p.coulombic_efficiency, self.capacity_ah(), voltage, out)
+            return out.T  # (states, powers), stored by power
+        soc_b, power_b = np.broadcast_arrays(soc, power)
+        flat_soc = np.ascontiguousarray(soc_b.ravel())
+        out = np.empty(flat_soc.size)
+        _soc_pairs(flat_soc, np.ascontiguousarray(power_b.ravel()), self._properties(flat_soc), float(dt_s),
+                   p.inverter_efficiency, p.coulombic_efficiency, self.capacity_ah(), voltage, out)
+        return out.reshape(soc_b.shape)
+
+    def _properties(self, soc: np.ndarray) -> np.ndarray:
+        """OCV, resistances and power limits at each ``soc`` (the last large grid is kept)."""
+        if soc.size >= 64:  # a state grid, asked for again at every step; not a handful of points
+            key = (soc.size, float(soc[0]), float(soc[-1]))
+            cache = self.__dict__.setdefault("_grid_cache", {})
+            if key in cache and np.array_equal(cache[key][0], soc):
+                return cache[key][1]
+        p = self.parameters
+        n = p.modules_in_series
+        out = np.empty((5, soc.size))
+        _pack_properties(
+            soc, np.asarray(p.soc, dtype=float), n * np.asarray(p.module_ocv_v, dtype=float),
+            n * np.asarray(p.module_discharge_resistance_ohm, dtype=float) / self.scale,
+            n * np.asarray(p.module_charge_resistance_ohm, dtype=float) / self.scale,
+            p.module_min_voltage_v * n, p.module_max_voltage_v * n, p.inverter_efficiency, out,
         )
-        return out.T  # (states, powers), stored by power
+        if soc.size >= 64:
+            if len(cache) > 8:
+                cache.clear()
+            cache[key] = (soc.copy(), out)
+        return out
 
     # -- declarations -------------------------------------------------------------------
     def transition(self, soc, dt_s, current, voltage):

@@ -1,0 +1,142 @@
+"""Dynamic programme on the powersplit's HWFET table against the thesis's vectorised method.
+
+Both solve the same table (765 steps, >= 1000 control combinations per step) on the same state
+grid (2001 SOC points by default) with the same transitions, the same boundary lines and the
+same terminal condition:
+
+* ashev: controls merged where they give the same next state (exact pruning), then a compiled
+  kernel that walks each control's next states contiguously (``ashev.dp_kernel``);
+* baseline: the straightforward numpy version of thesis section 6.2.1 - for every step the
+  grid of next states of every feasible control at every state, linear interpolation of the
+  cost-to-go there, and the minimum over controls.
+
+Timed: backward and forward passes (compilation excluded, reported apart). Printed last:
+
+    dp_s=<s> baseline_s=<s> ratio=<baseline/dp> same_optimum=<true|false>
+
+for the thesis's fixed-voltage transitions, and the line before it the same figures for the
+SOC-dependent equivalent circuit.
+
+    python benchmarks/bench_dp.py [--points 2001] [--skip-baseline]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+import ashev
+from ashev import dp as dp_module
+from ashev.cycles import load_cycle
+from ashev.dp import DPOptions, Problem, Step
+from ashev.dp_kernel import BIG, LIMIT
+from ashev.run import state_penalty_weights
+from ashev.table import build_table
+
+
+def interpolate_numpy(J, lbx, lbJ, ubx, ubJ, x0, h, slice_of, x):
+    """The kernel's interpolation (boundary lines included), vectorised with numpy."""
+    n = J.shape[1]
+    lo, hi = lbx[slice_of], ubx[slice_of]
+    x = np.where((x < lo) & (x >= lo - 1e-12), lo, x)
+    x = np.where((x > hi) & (x <= hi + 1e-12), hi, x)
+    inside = (x >= lo) & (x <= hi)
+    t = (np.where(inside, x, x0) - x0) / h
+    j = np.clip(np.floor(t).astype(np.int64), 0, n - 2)
+    xl = x0 + j * h
+    xr = xl + h
+    jl = J[slice_of, j]
+    jr = J[slice_of, j + 1]
+    w = t - j
+    left_line = lo > xl
+    right_line = hi < xr
+    xl = np.where(left_line, lo, xl)
+    xr = np.where(right_line, hi, xr)
+    jl = np.where(left_line, lbJ[slice_of], jl)
+    jr = np.where(right_line, ubJ[slice_of], jr)
+    span = xr - xl
+    with np.errstate(invalid="ignore", divide="ignore"):
+        w = np.where(left_line | right_line, np.where(span > 0, (x - xl) / span, 0.0), w)
+    value = jl + w * (jr - jl)
+    return np.where(inside & (value < LIMIT), value, BIG)
+
+
+def baseline_solve(problem: Problem, table):
+    """Thesis section 6.2.1, straightforward: all feasible controls at every state, every step."""
+    T = table.steps
+    G, n = problem.discrete_values.size, problem.grid.size
+    totals = sum(table.costs.values())
+    J = np.empty((T + 1, G, n))
+    bounds = np.empty((T + 1, 4, G))
+    J[T], bounds[T] = problem.terminal(False)
+    start = time.perf_counter()
+    for t in range(T - 1, -1, -1):
+        combos = np.flatnonzero(table.feasible[t])
+        step = Step(combos, totals[t, combos], dp_module._inputs(table, problem.cont, t, combos),
+                    dp_module._inputs(table, problem.disc, t, combos))
+        nxt = np.asarray(problem.next_continuous(step, problem.grid))  # (states, controls)
+        nd = problem.next_discrete(step)
+        lbx, lbJ, ubx, ubJ = bounds[t + 1]
+        for gi in range(G):
+            slices = np.broadcast_to(np.maximum(nd[gi], 0)[None, :], nxt.shape)
+            values = step.cost[None, :] + interpolate_numpy(J[t + 1], lbx, lbJ, ubx, ubJ, problem.x0, problem.h,
+                                                            slices, nxt)
+            values = np.where(np.isnan(nxt) | (nd[gi] < 0)[None, :], BIG, values)
+            best = values.min(axis=1)
+            J[t, gi] = np.where(best < LIMIT, best, BIG)
+        bounds[t] = problem.boundaries(step, nd, J[t], J[t + 1], bounds[t + 1])
+    backward = time.perf_counter() - start
+    start = time.perf_counter()
+    solution = problem.forward(J, bounds)
+    return solution, backward, time.perf_counter() - start
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--points", type=int, default=2001)
+    parser.add_argument("--skip-baseline", action="store_true")
+    args = parser.parse_args()
+
+    topology = ashev.load_topology("powersplit")
+    model = ashev.assemble(topology)
+    cycle = load_cycle("hwfet")
+    table = build_table(model, cycle)
+    weights = state_penalty_weights(model)
+    print(f"table: steps={table.steps} combinations={table.n_combinations} "
+          f"feasible_per_step={table.feasible.sum(axis=1).mean():.0f} build_s={table.build_s:.3f}")
+
+    start = time.perf_counter()
+    Problem(table.__class__(**{**table.__dict__}), DPOptions(grid={"bat.soc": 11})).solve()
+    print(f"compile_s={time.perf_counter() - start:.2f} (first call, numba; excluded below)")
+
+    lines = []
+    for label, variant in (("soc_dependent", None), ("nominal_voltage", "nominal")):
+        options = DPOptions(grid={"bat.soc": args.points}, variant=variant, terminal_weight=weights)
+        start = time.perf_counter()
+        problem = Problem(table, options)
+        prepare = time.perf_counter() - start
+        solution = problem.solve()
+        dp_s = prepare + solution.backward_s + solution.forward_s
+        print(f"{label}: pruned controls per step {np.mean([s.combos.size for s in problem.steps]):.0f}; "
+              f"prepare {prepare:.3f} s, backward {solution.backward_s:.3f} s, forward {solution.forward_s:.3f} s; "
+              f"fuel {solution.cost:.3f} g, cost-to-go {solution.cost_to_go:.6f}, "
+              f"final SOC {solution.states['bat.soc'][-1]:.5f}")
+        if args.skip_baseline:
+            lines.append(f"dp_s={dp_s:.3f}")
+            continue
+        reference = Problem(table, options)
+        base_solution, backward, forward = baseline_solve(reference, table)
+        baseline_s = backward + forward
+        same = abs(base_solution.cost_to_go - solution.cost_to_go) <= 1e-6 * abs(base_solution.cost_to_go)
+        print(f"{label}: baseline backward {backward:.3f} s, forward {forward:.3f} s, "
+              f"cost-to-go {base_solution.cost_to_go:.6f}")
+        lines.append(f"dp_s={dp_s:.3f} baseline_s={baseline_s:.3f} ratio={baseline_s / dp_s:.1f} "
+                     f"same_optimum={'true' if same else 'false'}")
+    print(f"soc_dependent: {lines[0]}")
+    print(lines[1])
+
+
+if __name__ == "__main__":
+    main()
