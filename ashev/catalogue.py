@@ -94,8 +94,22 @@ def load_entry(path: Path) -> CatalogueEntry:
     )
 
 
+_LOADED: dict[tuple, Catalogue] = {}
+
+
 def load_catalogue(registry: Registry, extra_dirs: Iterable[Path] = ()) -> Catalogue:
-    return Catalogue.from_dirs([*registry.catalogue_dirs, *map(Path, extra_dirs)])
+    """The catalogue of the registry's directories (and ``extra_dirs``).
+
+    Parsed files are kept, keyed by the files' paths and modification times, so building
+    hundreds of topologies reads the (large) map tables once; each call returns its own
+    catalogue object, which may be extended without touching the others.
+    """
+    dirs = [*registry.catalogue_dirs, *map(Path, extra_dirs)]
+    files = tuple((str(p), p.stat().st_mtime_ns) for d in dirs for p in sorted(Path(d).glob("*.yaml")))
+    if files not in _LOADED:
+        _LOADED.clear()
+        _LOADED[files] = Catalogue.from_dirs(dirs)
+    return Catalogue(dict(_LOADED[files].entries))
 
 
 def build_component(

@@ -121,8 +121,57 @@ def _grid_option(values: tuple[str, ...]) -> dict[str, int]:
     return grid
 
 
+@cli.command("enumerate")
+@click.option("--space", "space_ref", default=None, help="Design space name or file (default: thesis).")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+@click.option("--write", "write_dir", default=None, type=click.Path(), help="Write one topology YAML per genome.")
+@click.option("--no-assemble", is_flag=True, help="Skip assembling each genome (solvable is then null).")
+def enumerate_command(space_ref, as_json, write_dir, no_assemble) -> None:
+    """Enumerate every valid topology of a design space, with class, name and solvability."""
+    from .report import enumeration_report
+
+    report = enumeration_report(space_ref, assemble_each=not no_assemble, write_dir=write_dir)
+    if as_json:
+        _emit_json(report)
+        return
+    click.echo(f"space: {report['space']} ({report['length']} characters)")
+    for ones, count in report["by_ones"].items():
+        click.echo(f"  {ones} ones: {count}")
+    click.echo(f"total: {report['total']}")
+    for row in report["genomes"]:
+        flag = {True: "solvable", False: "no_solution", None: "-"}[row["solvable"]]
+        click.echo(f"{row['genome']}  {row['class']:<24} {flag:<11} {row['name']}")
+
+
+@cli.command("draw")
+@click.argument("topology", required=False)
+@click.option("--genome", default=None, help="Draw this genome instead of a topology file.")
+@click.option("--space", "space_ref", default=None, help="Design space of the genome (default: thesis).")
+@click.option("-o", "--output", "output", required=True, type=click.Path(), help="Image file (.png or .svg).")
+def draw_command(topology, genome, space_ref, output) -> None:
+    """Draw a topology: components, the shafts and the bus that join them."""
+    from .draw import draw_topology
+
+    draw_topology(_topology_argument(topology, genome, space_ref), output)
+    click.echo(f"wrote {output}")
+
+
+def _topology_argument(topology, genome, space_ref):
+    from .topology import load_topology, topology_from_dict
+
+    if genome is not None:
+        if topology is not None:
+            raise InputError("give a topology file or --genome, not both", field="--genome")
+        return topology_from_dict({"genome": genome, "space": space_ref}, source="--genome")
+    if topology is None:
+        raise InputError("give a topology file or --genome STRING", field="TOPOLOGY")
+    return load_topology(topology)
+
+
 @cli.command("run")
-@click.argument("topology")
+@click.argument("topology", required=False)
+@click.option("--genome", default=None, help="Run this genome (of --space) instead of a topology file.")
+@click.option("--space", "space_ref", default=None, help="Design space of the genome (default: thesis).")
 @click.option("--cycle", "cycle_name", default=None, help="Cycle name or file (default: the topology's, else hwfet).")
 @click.option("--grid", "grid", multiple=True, metavar="STATE=N", help="Grid points of a state, e.g. bat.soc=2001.")
 @click.option("--controls", "controls", default=None, type=click.Path(), help="Replay this control sequence (CSV).")
@@ -131,12 +180,13 @@ def _grid_option(values: tuple[str, ...]) -> dict[str, int]:
 @click.option("--plot", "plot_dir", default=None, type=click.Path(), help="Write PNG plots into this directory.")
 @click.option("--accessory-w", "accessory_w", default=None, type=float, help="Constant accessory load on the bus [W].")
 @click.option("--variant", default=None, help="Alternative state transition, e.g. 'nominal' (thesis: fixed voltage).")
-def run_command(topology, cycle_name, grid, controls, json_out, csv_out, plot_dir, accessory_w, variant) -> None:
-    """Optimal energy management of TOPOLOGY over a cycle by dynamic programming."""
+def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_out, csv_out, plot_dir, accessory_w,
+                variant) -> None:
+    """Optimal energy management of TOPOLOGY (or --genome) over a cycle by dynamic programming."""
     from .run import run
 
     result = run(
-        topology, cycle_name, grid=_grid_option(grid), controls=controls, accessory_w=accessory_w,
+        _topology_argument(topology, genome, space_ref), cycle_name, grid=_grid_option(grid), controls=controls, accessory_w=accessory_w,
         variant=variant, progress=sys.stderr.isatty(),
     )
     if json_out == "-":

@@ -60,3 +60,11 @@ def ashev_component_plots(component: "Component", series: dict, directory: Path)
     per step) and the directory to write into. Returns the files written, or an empty
     sequence for components the plugin does not own; results of all plugins are collected.
     """
+
+
+@hookspec
+def ashev_space_dirs() -> Sequence[Path]:
+    """Directories of design spaces (YAML) for genome enumeration, named by file stem.
+
+    Receives nothing. Returns a sequence of directories; results of all plugins are collected.
+    """

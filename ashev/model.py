@@ -38,9 +38,7 @@ class ModeSolution:
 
     @classmethod
     def solved(cls, system, drivers, solution, tried) -> "ModeSolution":
-        result = cls(OK, system, list(drivers), dict(solution), tried)
-        result._function = result._lambdify()
-        return result
+        return cls(OK, system, list(drivers), dict(solution), tried)
 
     @property
     def parameters(self) -> list[sympy.Symbol]:
@@ -61,6 +59,8 @@ class ModeSolution:
 
     def bind(self, components: Mapping[str, Component]):
         """The numpy function with the output maps of these component objects."""
+        if self._function is None:  # generated on first use: enumeration never needs it
+            self._function = self._lambdify()
         namespace = dict(self._function.__globals__)
         for fname, (component, output_name) in self.system.output_functions.items():
             live = components[component.name]
@@ -110,9 +110,7 @@ class Model:
                     controls.append(driver)
         self.controls: tuple[str, ...] = (*controls, *self.mode_controls)
         self.drivers: tuple[str, ...] = (*self.exogenous, *self.controls)
-        self._bound = {
-            combo: s.bind(topology.instances) for combo, s in solutions.items() if s.status == OK
-        }
+        self._bound: dict[tuple[str, ...], Any] = {}
 
     # -- introspection ------------------------------------------------------------------
     @property
@@ -219,6 +217,8 @@ class Model:
         solution = self.solutions[combo]
         args = [arrays[dotted_name(d)] for d in solution.drivers]
         args += [params[dotted_name(p)] for p in solution.parameters]
+        if combo not in self._bound:
+            self._bound[combo] = solution.bind(self.topology.instances)
         values = self._bound[combo](*args)
         result = {dotted_name(d): np.broadcast_to(arrays[dotted_name(d)], shape) for d in solution.drivers}
         for var, value in zip(solution.unknowns, values):

@@ -71,6 +71,7 @@ class Registry:
     catalogue_dirs: list[Path] = field(default_factory=list)
     cycle_dirs: list[Path] = field(default_factory=list)
     topology_dirs: list[Path] = field(default_factory=list)
+    space_dirs: list[Path] = field(default_factory=list)
 
     def component_type(self, name: str) -> type[Component]:
         return self.component_types[name]
@@ -101,6 +102,7 @@ def build_registry(pm: pluggy.PluginManager) -> Registry:
     registry.catalogue_dirs = _dirs(pm.hook.ashev_catalogue_dirs())
     registry.cycle_dirs = _dirs(pm.hook.ashev_cycle_dirs())
     registry.topology_dirs = _dirs(pm.hook.ashev_topology_dirs())
+    registry.space_dirs = _dirs(pm.hook.ashev_space_dirs())
     return registry
 
 

@@ -144,3 +144,45 @@ def table_report(topology_path: str, cycle_name: str) -> dict[str, Any]:
     grids = grid_settings(topology.spec.controls if topology.spec else {}, model, file=topology.source)
     table = build_table(model, cycle, grids)
     return {"status": model.status, **table.summary()}
+
+
+def enumeration_report(space_ref=None, *, assemble_each: bool = True, write_dir=None) -> dict[str, Any]:
+    """Every genome of a design space: counts by number of ones, class, name, solvability."""
+    from collections import Counter
+    from pathlib import Path
+
+    import yaml
+
+    from .catalogue import load_catalogue
+    from .classify import classify, name
+    from .genome import count_ones, enumerate_genomes, load_space, parse_genome, topology_dict
+    from .plugins import default_registry
+    from .topology import topology_from_dict
+
+    registry = default_registry()
+    space = load_space(space_ref, registry=registry)
+    catalogue = load_catalogue(registry)
+    genomes = list(enumerate_genomes(space))
+    by_ones = Counter(count_ones(space, g) for g in genomes)
+    rows = []
+    if write_dir:
+        Path(write_dir).mkdir(parents=True, exist_ok=True)
+    for genome in genomes:
+        partition = parse_genome(space, genome)
+        solvable = None
+        if assemble_each:
+            topo = topology_from_dict(topology_dict(space, genome), registry=registry, catalogue=catalogue)
+            solvable = assemble(topo).status == OK
+        rows.append({"genome": genome, "class": classify(space, partition), "name": name(space, partition),
+                     "solvable": solvable, "ones": count_ones(space, genome)})
+        if write_dir:
+            text = yaml.safe_dump({"name": f"{space.name}-{genome}", "description": rows[-1]["name"],
+                                   "space": space.name, "genome": genome}, sort_keys=False)
+            (Path(write_dir) / f"{space.name}_{genome}.yaml").write_text(text)
+    return {
+        "space": space.name,
+        "length": space.length,
+        "total": len(genomes),
+        "by_ones": {str(k): v for k, v in sorted(by_ones.items())},
+        "genomes": rows,
+    }

@@ -124,7 +124,13 @@ class SolveError(Exception):
 
 
 def _tidy(expr: sympy.Expr) -> sympy.Expr:
-    return sympy.expand(sympy.cancel(expr))
+    # Expansion gives one canonical sum of terms; cancelling a common factor is only worth its
+    # (large) cost when something is divided by a non-number, such as a gear ratio.
+    expanded = sympy.expand(expr)
+    if any(not (power.exp.is_Number and power.base.is_Symbol) for power in expanded.atoms(sympy.Pow)
+           if power.exp.is_negative):
+        return sympy.expand(sympy.cancel(expanded))
+    return expanded
 
 
 def solve_blocks(equations: Sequence[Equation], blocks: Sequence[Block]) -> dict[sympy.Symbol, sympy.Expr]:

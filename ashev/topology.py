@@ -53,8 +53,10 @@ class TopologySpec(BaseModel):
 
     name: str | None = None
     description: str = ""
-    instances: dict[str, InstanceSpec]
-    nodes: dict[str, list[Any]]
+    instances: dict[str, InstanceSpec] = {}
+    nodes: dict[str, list[Any]] = {}
+    genome: str | None = None
+    space: str | None = None
     controls: dict[str, Any] = {}
     cycle: Any = None
     dp: dict[str, Any] = {}
@@ -148,10 +150,14 @@ def topology_from_dict(
     file = str(source) if source is not None else None
     if not isinstance(data, Mapping):
         raise InputError("a topology must be a mapping with 'instances' and 'nodes'", file=file)
+    if isinstance(data, Mapping) and data.get("genome") is not None:
+        data = _expand_genome(data, file, registry)
     try:
         spec = TopologySpec.model_validate(data)
     except ValidationError as exc:
         raise validation_error(exc, file=file) from None
+    if not spec.instances or not spec.nodes:
+        raise InputError("a topology needs 'instances' and 'nodes' (or a 'genome')", file=file)
 
     instances: dict[str, Component] = {}
     catalogue_names: dict[str, str] = {}
@@ -170,6 +176,29 @@ def topology_from_dict(
         spec=spec,
         catalogue_names=catalogue_names,
     )
+
+
+def _expand_genome(data: Mapping[str, Any], file: str | None, registry: Registry) -> dict[str, Any]:
+    """A ``genome:`` topology written out: instances and nodes from its design space; the file's
+    own ``instances`` entries adjust scales and overrides of the space's instances."""
+    from .genome import load_space, topology_dict
+
+    if data.get("nodes"):
+        raise InputError("give either 'genome' or 'nodes', not both", file=file, field="nodes")
+    genome = data["genome"]
+    if not isinstance(genome, str):
+        raise InputError("a genome is a string of 0 and 1 (quote it in YAML)", file=file, field="genome")
+    space_ref = data.get("space")
+    if space_ref and file and ("/" in str(space_ref) or str(space_ref).endswith(".yaml")):
+        space_ref = str(Path(file).parent / space_ref)
+    space = load_space(space_ref, registry=registry)
+    expanded = topology_dict(space, genome, file=file, instances=data.get("instances") or {})
+    rest = {k: v for k, v in data.items() if k not in ("genome", "space", "instances", "nodes")}
+    unknown_instances = set(data.get("instances") or {}) - set(expanded["instances"])
+    if unknown_instances:
+        raise InputError(f"instance {sorted(unknown_instances)[0]!r} is not in this genome",
+                         file=file, field="instances")
+    return {**expanded, **rest, "genome": genome, "space": space.name}
 
 
 def _instantiate(name: str, inst: InstanceSpec, catalogue: Catalogue, registry: Registry, file: str | None) -> Component:

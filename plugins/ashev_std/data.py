@@ -26,3 +26,8 @@ def ashev_cycle_dirs():
 @hookimpl
 def ashev_topology_dirs():
     return [_package_dir("ashev_std.topologies")]
+
+
+@hookimpl
+def ashev_space_dirs():
+    return [_package_dir("ashev_std.topologies.spaces")]

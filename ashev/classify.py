@@ -1,0 +1,171 @@
+"""Classes and descriptive names of genomes (thesis section 7.4 and Table 7.2).
+
+Classes, from the roles a design space declares (``movers``, the first being the engine, and
+the ``output``) and from its transmissions (instances with two or more ports in one domain; a
+*splitter* has three or more, a *gearbox* two):
+
+* Series-like: the engine has no mechanical path to the output;
+* Powersplit-like: a splitter is on the output's mechanical path and no gear of it carries more
+  than one mover;
+* Complex-Powersplit-like: as above, but some gear carries two or more movers;
+* Parallel-like: no splitter on the path; the engine and one more mover drive the output;
+* Complex-like: no splitter on the path; three movers drive the output (through a transmission);
+* Conventional-like (beyond the thesis's five): the engine alone drives the output and the
+  machines only turn each other.
+
+Names follow the thesis's Autonomie-like convention: "pre-gearbox" components sit behind the
+gearbox as seen from the final drive, "(M)" marks a gearbox that multiplies speed on the way
+out from the final drive and "(R)" one that reduces it, for ratios above 1: the space's
+``fast_ports`` name the ports that turn faster (the gearbox's ``flange_b``).
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+
+from .genome import DesignSpace, Partition, canonical
+
+SERIES = "Series-like"
+POWERSPLIT = "Powersplit-like"
+COMPLEX_POWERSPLIT = "Complex-Powersplit-like"
+PARALLEL = "Parallel-like"
+COMPLEX = "Complex-like"
+CONVENTIONAL = "Conventional-like"
+
+
+class _Layout:
+    """Where every port of a partition sits, and which nodes the transmissions join."""
+
+    def __init__(self, space: DesignSpace, partition: Partition):
+        self.space = space
+        domain = space.domains[0]
+        self.nodes = canonical(partition)[domain]
+        self.node_of = {}
+        for index, node in enumerate(self.nodes):
+            for k in node:
+                self.node_of[space.columns[domain][k].dotted] = index
+        self.members = defaultdict(list)  # node -> instances with a port there
+        for dotted, index in self.node_of.items():
+            self.members[index].append(dotted.partition(".")[0])
+        self.transmissions = {}
+        for name in space.transmissions:
+            ports = [c.dotted for c in space.ports_of[name] if c.dotted in self.node_of]
+            if ports:
+                self.transmissions[name] = ports
+        self.splitters = [n for n, ports in self.transmissions.items() if len(ports) >= 3]
+        self.gearboxes = [n for n, ports in self.transmissions.items() if len(ports) == 2]
+
+    def output_node(self) -> int:
+        output = self.space.spec.output
+        return next(i for d, i in self.node_of.items() if d.partition(".")[0] == output)
+
+    def reachable(self, start: int, blocked: set[str] = frozenset()) -> set[int]:
+        """Nodes reachable from ``start`` through transmissions not in ``blocked``."""
+        seen, todo = {start}, [start]
+        while todo:
+            node = todo.pop()
+            for name, ports in self.transmissions.items():
+                if name in blocked:
+                    continue
+                nodes = {self.node_of[p] for p in ports}
+                if node in nodes:
+                    for other in nodes - seen:
+                        seen.add(other)
+                        todo.append(other)
+        return seen
+
+    def movers_on(self, nodes: set[int]) -> list[str]:
+        return [m for m in self.space.spec.movers if any(m in self.members[n] for n in nodes)]
+
+
+def classify(space: DesignSpace, partition: Partition) -> str:
+    layout = _Layout(space, partition)
+    out = layout.output_node()
+    connected = layout.reachable(out)
+    movers = layout.movers_on(connected)
+    engine = space.spec.movers[0] if space.spec.movers else None
+    if engine not in movers:
+        return SERIES
+    splitters = [s for s in layout.splitters if layout.node_of[layout.transmissions[s][0]] in connected]
+    if splitters:
+        for splitter in splitters:
+            for port in layout.transmissions[splitter]:
+                gear_side = layout.reachable(layout.node_of[port], blocked={splitter})
+                if len(layout.movers_on(gear_side)) >= 2:
+                    return COMPLEX_POWERSPLIT
+        return POWERSPLIT
+    if len(movers) == 1:
+        return CONVENTIONAL
+    return PARALLEL if len(movers) == 2 else COMPLEX
+
+
+def _gearbox_phrase(space: DesignSpace, layout: _Layout, gearbox: str, out: int) -> tuple[str, set[int]]:
+    """'(M)'/'(R)' and the nodes behind the gearbox, seen from the output."""
+    ports = layout.transmissions[gearbox]
+    near = [p for p in ports if layout.node_of[p] in layout.reachable(out, blocked={gearbox})]
+    fast = set(space.spec.fast_ports)
+    if len(near) != 1:
+        return "", set()
+    far = next(p for p in ports if p != near[0])
+    mark = "(M)" if far in fast else "(R)"
+    behind = layout.reachable(layout.node_of[far], blocked={gearbox})
+    return mark, behind
+
+
+def name(space: DesignSpace, partition: Partition) -> str:
+    """A descriptive name in the spirit of thesis Table 7.2."""
+    layout = _Layout(space, partition)
+    klass = classify(space, partition)
+    out = layout.output_node()
+    upper = {m: m.upper() for m in space.spec.movers}
+    gear_words = []
+    behind_all: dict[str, str] = {}
+    for gearbox in layout.gearboxes:
+        mark, behind = _gearbox_phrase(space, layout, gearbox, out)
+        for mover in layout.movers_on(behind):
+            behind_all[mover] = mark
+        if mark and not layout.movers_on(behind) and behind:
+            gear_words.append(f"gearbox {mark} to {', '.join(space.label(p) for p in _ports_on(layout, behind))}")
+        if not mark:
+            gear_words.append("gearbox off the output path")
+    pre = defaultdict(list)
+    for mover, mark in behind_all.items():
+        pre[mark].append(upper[mover])
+    pre_words = [f"pre-gearbox {mark} {'-'.join(ms)}" for mark, ms in pre.items()]
+    if klass in (POWERSPLIT, COMPLEX_POWERSPLIT):
+        splitter = next(s for s in layout.splitters if layout.node_of[layout.transmissions[s][0]] in layout.reachable(out))
+        gears = []
+        output_gear = None
+        for port in layout.transmissions[splitter]:
+            side = layout.reachable(layout.node_of[port], blocked={splitter})
+            if out in side:
+                output_gear = space.label(port)
+            movers = [upper[m] for m in layout.movers_on(side) if m not in behind_all or out in side]
+            if movers and out not in side:
+                gears.append(f"{'-'.join(movers)} on {space.label(port)}")
+            elif movers:
+                gears.append(f"{'-'.join(movers)} on the output")
+        text = f"Powersplit with {output_gear} output" + (", " + ", ".join(gears) if gears else "")
+        if (not layout.gearboxes and output_gear == "Ring" and "ICE on PC" in gears and "GEN on Sun" in gears
+                and "EM on the output" in gears):
+            return "Prius-like Powersplit"
+        if klass == COMPLEX_POWERSPLIT:
+            text = "Complex " + text
+    elif klass == SERIES:
+        text = "Series"
+        on_output = layout.movers_on(layout.reachable(out))
+        if on_output and (layout.transmissions or len(on_output) > 1):
+            text += f" with {'-'.join(upper[m] for m in on_output)} driving"
+    elif klass == CONVENTIONAL:
+        text = "Conventional (ICE only on the output)"
+    else:
+        text = "Parallel" if klass == PARALLEL else "Complex"
+        direct = [upper[m] for m in layout.movers_on(layout.reachable(out)) if m not in behind_all]
+        if direct and pre_words:
+            text += f", {'-'.join(direct)} post-gearbox"
+    words = pre_words + gear_words
+    return text + (", " + ", ".join(words) if words else "")
+
+
+def _ports_on(layout: _Layout, nodes: set[int]) -> list[str]:
+    return sorted(d for d, i in layout.node_of.items() if i in nodes)

@@ -1,0 +1,384 @@
+"""Design spaces and genomes (thesis section 4.2).
+
+A design space names the component instances that may appear, maps every genome column to an
+(instance, port) and gives the number of nodes per domain. A genome is the space's reduced
+incidence matrices written row by row, mechanical (first listed) domain first, as a string of
+0 and 1 (eq. 4.28). The heuristics of section 4.2.2 are rules derived from what the components
+declare:
+
+* a column is on at most one node (by construction of the matrices);
+* a node that holds a port holds at least two (no floating arm), in every domain;
+* the space's ``first`` column is on the first node (removes isomorphs, thesis rule 3);
+* the ``required`` instances are present;
+* an instance is present with all its ports or not at all: its ports' columns are all set or
+  all clear (a planetary set's three gears, a gearbox's two flanges, a machine's shaft and
+  terminal in both domains);
+* loops: no two ports of one instance on one node, and no two transmissions (instances with
+  two or more ports in one domain) sharing two nodes, so no gearbox joins two nodes that both
+  carry planetary ports.
+
+Isomorphs (genomes that differ by a renumbering of nodes) share one canonical form: in every
+domain, nodes ordered by their first column, empty nodes last. Enumeration is constructive:
+for every set of optional instances, the set partitions of their ports into nodes, each
+partition generated once and in canonical order, so nothing is filtered from 2**n strings.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterator, Mapping
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from .errors import InputError
+from .plugins import Registry, default_registry
+from .yamlio import read_yaml, validation_error
+
+
+class DomainSpec(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    nodes: int = Field(ge=1)
+    columns: list[str]
+    voltage_v: float | None = None
+
+
+class SpaceSpec(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    name: str | None = None
+    description: str = ""
+    instances: dict[str, dict[str, Any]]
+    domains: dict[str, DomainSpec]
+    required: list[str] = []
+    first: str | None = None
+    attach: dict[str, str] = {}
+    movers: list[str] = []
+    output: str | None = None
+    labels: dict[str, str] = {}
+    fast_ports: list[str] = []
+
+
+@dataclass(frozen=True)
+class Column:
+    domain: str
+    instance: str
+    port: str
+
+    @property
+    def dotted(self) -> str:
+        return f"{self.instance}.{self.port}"
+
+
+@dataclass
+class DesignSpace:
+    """A parsed design space (see the module docstring)."""
+
+    name: str
+    spec: SpaceSpec
+    source: str | None
+    domains: list[str]
+    nodes: dict[str, int]
+    columns: dict[str, list[Column]]
+    transmissions: set[str] = field(default_factory=set)
+    ports_of: dict[str, list[Column]] = field(default_factory=dict)
+
+    @property
+    def length(self) -> int:
+        return sum(self.nodes[d] * len(self.columns[d]) for d in self.domains)
+
+    @property
+    def optional(self) -> list[str]:
+        return [name for name in self.ports_of if name not in self.spec.required]
+
+    def label(self, dotted: str) -> str:
+        if dotted in self.spec.labels:
+            return self.spec.labels[dotted]
+        instance, _, port = dotted.partition(".")
+        return port.capitalize() if instance not in self.spec.movers else instance.upper()
+
+
+# -- loading ----------------------------------------------------------------------------------
+def space_dirs(registry: Registry) -> list[Path]:
+    return list(getattr(registry, "space_dirs", []))
+
+
+def load_space(name_or_path: str | Path | None = None, *, registry: Registry | None = None) -> DesignSpace:
+    """A design space by file or by name (default: the thesis's space, ``thesis``)."""
+    registry = registry or default_registry()
+    name_or_path = name_or_path or "thesis"
+    path = Path(name_or_path)
+    if not path.exists() and not path.suffix:
+        for directory in space_dirs(registry):
+            candidate = Path(directory) / f"{name_or_path}.yaml"
+            if candidate.exists():
+                path = candidate
+                break
+    data = read_yaml(path)
+    return space_from_dict(data, source=str(path), registry=registry)
+
+
+def space_from_dict(data: Any, *, source: str | None = None, registry: Registry | None = None) -> DesignSpace:
+    registry = registry or default_registry()
+    if not isinstance(data, Mapping):
+        raise InputError("a design space must be a mapping", file=source)
+    try:
+        spec = SpaceSpec.model_validate(data)
+    except ValidationError as exc:
+        raise validation_error(exc, file=source) from None
+    from .catalogue import build_component, load_catalogue
+
+    catalogue = load_catalogue(registry)
+    components = {}
+    for name, inst in spec.instances.items():
+        component = inst.get("component") if isinstance(inst, Mapping) else None
+        if component not in catalogue:
+            raise InputError(f"unknown catalogue entry {component!r}", file=source, field=f"instances.{name}.component")
+        components[name] = build_component(catalogue[component], registry, name, overrides=inst.get("overrides", {}),
+                                           file=source, where=f"instances.{name}")
+    columns: dict[str, list[Column]] = {}
+    ports_of: dict[str, list[Column]] = {name: [] for name in components}
+    for domain, dspec in spec.domains.items():
+        columns[domain] = []
+        for k, text in enumerate(dspec.columns):
+            where = f"domains.{domain}.columns[{k}]"
+            instance, _, port = text.partition(".")
+            if instance not in components:
+                raise InputError(f"unknown instance {instance!r}", file=source, field=where)
+            ports = {p.name: p for p in components[instance].ports}
+            if port not in ports:
+                raise InputError(f"unknown port {port!r} of {instance!r}", file=source, field=where)
+            if ports[port].domain != domain:
+                raise InputError(f"port {text!r} is {ports[port].domain}, not {domain}", file=source, field=where)
+            column = Column(domain, instance, port)
+            if column in columns[domain]:
+                raise InputError(f"column {text!r} appears twice", file=source, field=where)
+            columns[domain].append(column)
+            ports_of[instance].append(column)
+    attached = {text.partition(".")[0] for text in spec.attach}
+    for name, component in components.items():
+        declared = {c.port for c in ports_of[name]} | {t.partition(".")[2] for t in spec.attach if t.startswith(f"{name}.")}
+        missing = [p.name for p in component.ports if p.name not in declared]
+        if missing:
+            raise InputError(f"instance {name!r} has ports in no column: {', '.join(missing)}", file=source,
+                             field="domains")
+    for name in list(ports_of):
+        if name in attached and not ports_of[name]:
+            del ports_of[name]  # placed by 'attach', not by the genome
+    for key in ("required", "movers"):
+        for name in getattr(spec, key):
+            if name not in components:
+                raise InputError(f"unknown instance {name!r}", file=source, field=key)
+    transmissions = set()
+    for name, cols in ports_of.items():
+        by_domain: dict[str, int] = {}
+        for c in cols:
+            by_domain[c.domain] = by_domain.get(c.domain, 0) + 1
+        if any(count >= 2 for count in by_domain.values()):
+            transmissions.add(name)
+    domains = list(spec.domains)
+    if spec.first and spec.first != f"{columns[domains[0]][0].dotted}":
+        raise InputError("'first' must be the first column of the first domain", file=source, field="first")
+    return DesignSpace(
+        name=spec.name or (Path(source).stem if source else "space"), spec=spec, source=source,
+        domains=domains, nodes={d: spec.domains[d].nodes for d in domains}, columns=columns,
+        transmissions=transmissions, ports_of=ports_of,
+    )
+
+
+# -- genomes <-> node partitions ---------------------------------------------------------------
+Partition = dict[str, list[list[int]]]  # domain -> nodes -> column indices
+
+
+def parse_genome(space: DesignSpace, genome: str, *, file: str | None = None) -> Partition:
+    """The node partition a genome string encodes (raises ``InputError`` if malformed)."""
+    text = genome.strip()
+    if len(text) != space.length or set(text) - {"0", "1"}:
+        raise InputError(
+            f"a genome of the {space.name!r} space is a string of 0 and 1, expected {space.length} characters, "
+            f"got {len(text)}" + ("" if not set(text) - {"0", "1"} else f" with {sorted(set(text) - {'0', '1'})}"),
+            file=file, field="genome",
+        )
+    partition: Partition = {}
+    offset = 0
+    for domain in space.domains:
+        width = len(space.columns[domain])
+        nodes = []
+        for row in range(space.nodes[domain]):
+            bits = text[offset + row * width: offset + (row + 1) * width]
+            nodes.append([k for k, bit in enumerate(bits) if bit == "1"])
+        offset += width * space.nodes[domain]
+        used = [k for node in nodes for k in node]
+        if len(used) != len(set(used)):
+            twice = sorted({space.columns[domain][k].dotted for k in used if used.count(k) > 1})
+            raise InputError(f"port {twice[0]} is on two nodes (a column may hold one 1)", file=file, field="genome")
+        partition[domain] = nodes
+    return partition
+
+
+def canonical(partition: Partition) -> Partition:
+    """Nodes ordered by their first column, empty nodes dropped (isomorphs coincide)."""
+    return {d: sorted((sorted(n) for n in nodes if n), key=lambda n: n[0]) for d, nodes in partition.items()}
+
+
+def genome_string(space: DesignSpace, partition: Partition) -> str:
+    """The canonical genome of a partition."""
+    parts = []
+    for domain in space.domains:
+        width = len(space.columns[domain])
+        nodes = canonical(partition).get(domain, [])
+        for row in range(space.nodes[domain]):
+            bits = ["0"] * width
+            if row < len(nodes):
+                for k in nodes[row]:
+                    bits[k] = "1"
+            parts.append("".join(bits))
+    return "".join(parts)
+
+
+def violations(space: DesignSpace, partition: Partition) -> list[str]:
+    """The heuristic rules a partition breaks (empty: a valid topology)."""
+    problems = []
+    present: dict[str, int] = {}
+    node_of: dict[tuple[str, int], int] = {}
+    for domain, nodes in partition.items():
+        if len([n for n in nodes if n]) > space.nodes[domain]:
+            problems.append(f"more than {space.nodes[domain]} {domain} nodes")
+        for index, node in enumerate(nodes):
+            if len(node) == 1:
+                problems.append(f"a {domain} node holds only {space.columns[domain][node[0]].dotted}")
+            instances = [space.columns[domain][k].instance for k in node]
+            for name in set(instances):
+                if instances.count(name) > 1:
+                    problems.append(f"two ports of {name} on one node (a loop)")
+            for k in node:
+                column = space.columns[domain][k]
+                present[column.instance] = present.get(column.instance, 0) + 1
+                node_of[(domain, k)] = index
+    for name, cols in space.ports_of.items():
+        count = present.get(name, 0)
+        if 0 < count < len(cols):
+            problems.append(f"{name} has {count} of its {len(cols)} ports connected (all or none)")
+    for name in space.spec.required:
+        if name in space.ports_of and present.get(name, 0) == 0:
+            problems.append(f"{name} is required")
+    if space.spec.first:
+        domain = space.domains[0]
+        nodes = partition.get(domain, [])
+        if not nodes or 0 not in nodes[0]:
+            problems.append(f"{space.spec.first} must be on the first node")
+    spans = {}
+    for name in space.transmissions:
+        spans[name] = {(c.domain, node_of[(c.domain, space.columns[c.domain].index(c))])
+                       for c in space.ports_of[name] if (c.domain, space.columns[c.domain].index(c)) in node_of}
+    for a, b in itertools.combinations(sorted(spans), 2):
+        if len(spans[a] & spans[b]) >= 2:
+            problems.append(f"{a} and {b} share two nodes (a loop)")
+    return problems
+
+
+def check_genome(space: DesignSpace, genome: str, *, file: str | None = None) -> Partition:
+    partition = parse_genome(space, genome, file=file)
+    problems = violations(space, partition)
+    if problems:
+        raise InputError(f"invalid genome for the {space.name!r} space: {problems[0]}", file=file, field="genome")
+    return partition
+
+
+# -- enumeration ------------------------------------------------------------------------------
+def _partitions(items: list[int], blocks: int, owner: list[str]) -> Iterator[list[list[int]]]:
+    """Set partitions of ``items`` into at most ``blocks`` blocks of two or more, where no block
+    holds two items of one owner; each partition once, blocks in order of their first item."""
+
+    def place(i: int, current: list[list[int]]) -> Iterator[list[list[int]]]:
+        if i == len(items):
+            if all(len(b) >= 2 for b in current):
+                yield [list(b) for b in current]
+            return
+        # Prune: blocks still short of two items need at least that many items left.
+        short = sum(1 for b in current if len(b) < 2)
+        if short > len(items) - i:
+            return
+        item = items[i]
+        for block in current:
+            if all(owner[item] != owner[other] for other in block):
+                block.append(item)
+                yield from place(i + 1, current)
+                block.pop()
+        if len(current) < blocks:
+            current.append([item])
+            yield from place(i + 1, current)
+            current.pop()
+
+    yield from place(0, [])
+
+
+def enumerate_genomes(space: DesignSpace) -> Iterator[str]:
+    """Every valid genome of the space, canonical, each once."""
+    optional = space.optional
+    for chosen in itertools.product((False, True), repeat=len(optional)):
+        present = set(space.spec.required) | {n for n, on in zip(optional, chosen) if on}
+        present &= set(space.ports_of)
+        per_domain = []
+        for domain in space.domains:
+            cols = space.columns[domain]
+            items = [k for k, c in enumerate(cols) if c.instance in present]
+            owner = [c.instance for c in cols]
+            per_domain.append(list(_partitions(items, space.nodes[domain], owner)) if items else [[]])
+        for combo in itertools.product(*per_domain):
+            partition = dict(zip(space.domains, combo))
+            if not violations(space, partition):
+                yield genome_string(space, partition)
+
+
+def count_ones(space: DesignSpace, genome: str) -> int:
+    """Number of ones in the first (mechanical) domain's matrix (Table 4.1's 'pick')."""
+    domain = space.domains[0]
+    return genome[: space.nodes[domain] * len(space.columns[domain])].count("1")
+
+
+# -- genome <-> topology ----------------------------------------------------------------------
+def topology_dict(space: DesignSpace, genome: str, *, file: str | None = None,
+                  instances: Mapping[str, Any] | None = None) -> dict[str, Any]:
+    """The topology a genome stands for, as a mapping ``topology_from_dict`` takes."""
+    partition = canonical(check_genome(space, genome, file=file))
+    present = {space.columns[d][k].instance for d, nodes in partition.items() for n in nodes for k in n}
+    attached = {text.partition(".")[0] for text in space.spec.attach}
+    names = [n for n in space.spec.instances if n in present or n in attached]
+    spec_instances = {}
+    for name in names:
+        entry = dict(space.spec.instances[name])
+        entry.update((instances or {}).get(name, {}))
+        spec_instances[name] = entry
+    nodes: dict[str, list[Any]] = {}
+    for domain in space.domains:
+        lists = [[space.columns[domain][k].dotted for k in node] for node in partition[domain]]
+        for port, anchor in space.spec.attach.items():
+            for node in lists:
+                if anchor in node:
+                    node.append(port)
+        voltage = space.spec.domains[domain].voltage_v
+        nodes[domain] = [{"ports": n, "voltage_v": voltage} if voltage else n for n in lists]
+    return {"name": f"{space.name}-{genome}", "instances": spec_instances, "nodes": nodes}
+
+
+def genome_of(space: DesignSpace, topology) -> str:
+    """The canonical genome of a resolved topology whose ports are all columns of the space."""
+    partition: Partition = {}
+    attach = set(space.spec.attach)
+    for domain in space.domains:
+        index = {c.dotted: k for k, c in enumerate(space.columns[domain])}
+        nodes = []
+        for node in topology.nodes.get(domain, []):
+            ks = []
+            for ref in node.ports:
+                if ref.dotted in attach:
+                    continue
+                if ref.dotted not in index:
+                    raise InputError(f"port {ref.dotted} is not a column of the {space.name!r} space")
+                ks.append(index[ref.dotted])
+            nodes.append(ks)
+        partition[domain] = nodes
+    return genome_string(space, partition)

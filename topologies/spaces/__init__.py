@@ -1,0 +1,1 @@
+"""Packaged as ashev_std.topologies.spaces: design spaces for genome enumeration."""
