@@ -1,16 +1,16 @@
 """Classes and descriptive names of genomes (thesis section 7.4 and Table 7.2).
 
-Classes, from the roles a design space declares (``movers``, the first being the engine, and
+Classes, from the roles a design space declares (``movers``, the first being the prime_mover, and
 the ``output``) and from its transmissions (instances with two or more ports in one domain; a
-*splitter* has three or more, a *gearbox* two):
+*splitter* has three or more, a *stage* two):
 
-* Series-like: the engine has no mechanical path to the output;
+* Series-like: the prime_mover has no mechanical path to the output;
 * Powersplit-like: a splitter is on the output's mechanical path and no gear of it carries more
   than one mover;
 * Complex-Powersplit-like: as above, but some gear carries two or more movers;
-* Parallel-like: no splitter on the path; the engine and one more mover drive the output;
+* Parallel-like: no splitter on the path; the prime_mover and one more mover drive the output;
 * Complex-like: no splitter on the path; three movers drive the output (through a transmission);
-* Conventional-like (beyond the thesis's five): the engine alone drives the output and the
+* Conventional-like (beyond the thesis's five): the prime_mover alone drives the output and the
   machines only turn each other.
 
 Names follow the thesis's Autonomie-like convention: "pre-gearbox" components sit behind the
@@ -53,7 +53,7 @@ class _Layout:
             if ports:
                 self.transmissions[name] = ports
         self.splitters = [n for n, ports in self.transmissions.items() if len(ports) >= 3]
-        self.gearboxes = [n for n, ports in self.transmissions.items() if len(ports) == 2]
+        self.ratio_stages = [n for n, ports in self.transmissions.items() if len(ports) == 2]
 
     def output_node(self) -> int:
         output = self.space.spec.output
@@ -83,15 +83,15 @@ def classify(space: DesignSpace, partition: Partition) -> str:
     out = layout.output_node()
     connected = layout.reachable(out)
     movers = layout.movers_on(connected)
-    engine = space.spec.movers[0] if space.spec.movers else None
-    if engine not in movers:
+    prime_mover = space.spec.movers[0] if space.spec.movers else None
+    if prime_mover not in movers:
         return SERIES
     splitters = [s for s in layout.splitters if layout.node_of[layout.transmissions[s][0]] in connected]
     if splitters:
         for splitter in splitters:
             for port in layout.transmissions[splitter]:
-                gear_side = layout.reachable(layout.node_of[port], blocked={splitter})
-                if len(layout.movers_on(gear_side)) >= 2:
+                branch_side = layout.reachable(layout.node_of[port], blocked={splitter})
+                if len(layout.movers_on(branch_side)) >= 2:
                     return COMPLEX_POWERSPLIT
         return POWERSPLIT
     if len(movers) == 1:
@@ -99,16 +99,16 @@ def classify(space: DesignSpace, partition: Partition) -> str:
     return PARALLEL if len(movers) == 2 else COMPLEX
 
 
-def _gearbox_phrase(space: DesignSpace, layout: _Layout, gearbox: str, out: int) -> tuple[str, set[int]]:
-    """'(M)'/'(R)' and the nodes behind the gearbox, seen from the output."""
-    ports = layout.transmissions[gearbox]
-    near = [p for p in ports if layout.node_of[p] in layout.reachable(out, blocked={gearbox})]
+def _stage_phrase(space: DesignSpace, layout: _Layout, stage: str, out: int) -> tuple[str, set[int]]:
+    """'(M)'/'(R)' and the nodes behind the gearbox (a two-port transmission), seen from the output."""
+    ports = layout.transmissions[stage]
+    near = [p for p in ports if layout.node_of[p] in layout.reachable(out, blocked={stage})]
     fast = set(space.spec.fast_ports)
     if len(near) != 1:
         return "", set()
     far = next(p for p in ports if p != near[0])
     mark = "(M)" if far in fast else "(R)"
-    behind = layout.reachable(layout.node_of[far], blocked={gearbox})
+    behind = layout.reachable(layout.node_of[far], blocked={stage})
     return mark, behind
 
 
@@ -118,36 +118,36 @@ def name(space: DesignSpace, partition: Partition) -> str:
     klass = classify(space, partition)
     out = layout.output_node()
     upper = {m: m.upper() for m in space.spec.movers}
-    gear_words = []
+    stage_words = []
     behind_all: dict[str, str] = {}
-    for gearbox in layout.gearboxes:
-        mark, behind = _gearbox_phrase(space, layout, gearbox, out)
+    for stage in layout.ratio_stages:
+        mark, behind = _stage_phrase(space, layout, stage, out)
         for mover in layout.movers_on(behind):
             behind_all[mover] = mark
         if mark and not layout.movers_on(behind) and behind:
-            gear_words.append(f"gearbox {mark} to {', '.join(space.label(p) for p in _ports_on(layout, behind))}")
+            stage_words.append(f"gearbox {mark} to {', '.join(space.label(p) for p in _ports_on(layout, behind))}")
         if not mark:
-            gear_words.append("gearbox off the output path")
+            stage_words.append("gearbox off the output path")
     pre = defaultdict(list)
     for mover, mark in behind_all.items():
         pre[mark].append(upper[mover])
     pre_words = [f"pre-gearbox {mark} {'-'.join(ms)}" for mark, ms in pre.items()]
     if klass in (POWERSPLIT, COMPLEX_POWERSPLIT):
         splitter = next(s for s in layout.splitters if layout.node_of[layout.transmissions[s][0]] in layout.reachable(out))
-        gears = []
-        output_gear = None
+        branches = []
+        output_branch = None
         for port in layout.transmissions[splitter]:
             side = layout.reachable(layout.node_of[port], blocked={splitter})
             if out in side:
-                output_gear = space.label(port)
+                output_branch = space.label(port)
             movers = [upper[m] for m in layout.movers_on(side) if m not in behind_all or out in side]
             if movers and out not in side:
-                gears.append(f"{'-'.join(movers)} on {space.label(port)}")
+                branches.append(f"{'-'.join(movers)} on {space.label(port)}")
             elif movers:
-                gears.append(f"{'-'.join(movers)} on the output")
-        text = f"Powersplit with {output_gear} output" + (", " + ", ".join(gears) if gears else "")
-        if (not layout.gearboxes and output_gear == "Ring" and "ICE on PC" in gears and "GEN on Sun" in gears
-                and "EM on the output" in gears):
+                branches.append(f"{'-'.join(movers)} on the output")
+        text = f"Powersplit with {output_branch} output" + (", " + ", ".join(branches) if branches else "")
+        if (not layout.ratio_stages and output_branch == "Ring" and "ICE on PC" in branches and "GEN on Sun" in branches
+                and "EM on the output" in branches):
             return "Prius-like Powersplit"
         if klass == COMPLEX_POWERSPLIT:
             text = "Complex " + text
@@ -163,7 +163,7 @@ def name(space: DesignSpace, partition: Partition) -> str:
         direct = [upper[m] for m in layout.movers_on(layout.reachable(out)) if m not in behind_all]
         if direct and pre_words:
             text += f", {'-'.join(direct)} post-gearbox"
-    words = pre_words + gear_words
+    words = pre_words + stage_words
     return text + (", " + ", ".join(words) if words else "")
 
 
