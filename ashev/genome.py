@@ -34,6 +34,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from .errors import InputError
 from .plugins import Registry, default_registry
+from .topology import PortRef
 from .yamlio import read_yaml, validation_error
 
 
@@ -62,14 +63,10 @@ class SpaceSpec(BaseModel):
 
 
 @dataclass(frozen=True)
-class Column:
-    domain: str
-    instance: str
-    port: str
+class Column(PortRef):
+    """A genome column: a port and the domain of the matrix it belongs to."""
 
-    @property
-    def dotted(self) -> str:
-        return f"{self.instance}.{self.port}"
+    domain: str = ""
 
 
 @dataclass
@@ -152,7 +149,7 @@ def space_from_dict(data: Any, *, source: str | None = None, registry: Registry 
                 raise InputError(f"unknown port {port!r} of {instance!r}", file=source, field=where)
             if ports[port].domain != domain:
                 raise InputError(f"port {text!r} is {ports[port].domain}, not {domain}", file=source, field=where)
-            column = Column(domain, instance, port)
+            column = Column(instance, port, domain)
             if column in columns[domain]:
                 raise InputError(f"column {text!r} appears twice", file=source, field=where)
             columns[domain].append(column)

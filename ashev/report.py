@@ -117,7 +117,7 @@ def components_report() -> list[dict[str, Any]]:
         entry = catalogue[name]
         component = build_component(entry, registry, "entry")
         fits = {
-            fit_name: {k: v for k, v in fit.items() if k in ("r2", "max_abs_error", "points", "form")}
+            fit_name: {k: v for k, v in fit.items() if k != "coefficients"}
             for fit_name, fit in component.fits().items()
         }
         rows.append({

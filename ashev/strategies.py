@@ -36,12 +36,17 @@ from .run import state_penalty_weights
 from .table import LookupTable
 
 
+def _next_states(problem: Problem, step, x: float) -> tuple[np.ndarray, np.ndarray]:
+    """Next state of every control of ``step`` from ``x``, and which of them are feasible."""
+    nxt = problem.next_continuous(step, np.array([x]))[0]
+    return nxt, np.isfinite(nxt) & (nxt >= problem.grid[0]) & (nxt <= problem.grid[-1])
+
+
 def _simulate(problem: Problem, factor: float, weight: float):
     x = float(problem.cont.initial)
     combos = np.empty(len(problem.steps), dtype=np.int64)
     for t, step in enumerate(problem.steps):
-        nxt = problem.next_continuous(step, np.array([x]))[0]
-        ok = np.isfinite(nxt) & (nxt >= problem.grid[0]) & (nxt <= problem.grid[-1])
+        nxt, ok = _next_states(problem, step, x)
         if not ok.any():
             return None, x
         objective = np.where(ok, step.cost - factor * weight * (nxt - x), np.inf)
@@ -94,8 +99,7 @@ def thermostat(table: LookupTable, options: DPOptions | None = None, *, band: fl
     x = float(problem.cont.initial)
     combos = np.empty(len(problem.steps), dtype=np.int64)
     for t, step in enumerate(problem.steps):
-        nxt = problem.next_continuous(step, np.array([x]))[0]
-        ok = np.isfinite(nxt) & (nxt >= problem.grid[0]) & (nxt <= problem.grid[-1])
+        nxt, ok = _next_states(problem, step, x)
         if not ok.any():
             raise InputError(f"the thermostat rule found no feasible control at step {t}")
         change = np.where(ok, nxt - x, np.nan)
