@@ -84,7 +84,9 @@ class MachineMap:
             y = np.abs(w_grid[use]) * RPM * p.speed_factor / self.speed_ref
             coefficients, *_ = np.linalg.lstsq(poly44_terms(x, y), eff[use], rcond=None)
             self.coefficients[mode] = coefficients
-            excluded = [[float(w), float(t)] for w, t in zip(w_grid[quadrant & placeholder], t_grid[quadrant & placeholder])]
+            # Placeholders on the quadrant's edges (0 rpm, 0 N*m) belong to both fits: list them all.
+            edge = (np.sign(w_grid * t_grid) == 0) | quadrant
+            excluded = [[float(w), float(t)] for w, t in zip(w_grid[edge & placeholder], t_grid[edge & placeholder])]
             self.fit[mode] = {
                 **fit_quality(eff[use], poly44_eval(coefficients, x, y)),
                 "form": "4-4 polynomial in |torque|/%g N*m and |speed|/%g rad/s (eq. 3.9)"
