@@ -234,6 +234,101 @@ def rule_command(topology: str, cycle_name: str | None, strategy: str, out: str)
     click.echo(f"wrote {out}: {strategy}, {detail}final state {final:.5f}")
 
 
+def _bounds_option(text: str | None, n: int) -> tuple[list[float], list[float]]:
+    if not text:
+        return [0.5] * n, [2.0] * n
+    try:
+        pairs = [tuple(float(v) for v in item.split(":")) for item in text.split(",")]
+    except ValueError:
+        raise InputError(f"expected LOW:HIGH (one pair, or one per variable), got {text!r}", field="--bounds") from None
+    if any(len(p) != 2 for p in pairs) or len(pairs) not in (1, n):
+        raise InputError(f"expected LOW:HIGH (one pair, or one per variable), got {text!r}", field="--bounds")
+    pairs = pairs * n if len(pairs) == 1 else pairs
+    return [p[0] for p in pairs], [p[1] for p in pairs]
+
+
+@cli.command("size")
+@click.argument("topology", required=False)
+@click.option("--genome", default=None, help="Size this genome (of --space) instead of a topology file.")
+@click.option("--space", "space_ref", default=None, help="Design space of the genome (default: thesis).")
+@click.option("--cycle", "cycle_name", default=None, help="Cycle name or file.")
+@click.option("--vars", "variables", default="ice,em,gen,gb,bat", show_default=True,
+              help="Instances whose scale factors are sized (those absent are skipped).")
+@click.option("--bounds", default=None, help="LOW:HIGH for all, or one pair per variable (default 0.5:2).")
+@click.option("--tolerance", default=0.1, show_default=True, type=float)
+@click.option("--max-iterations", default=100, show_default=True, type=int)
+@click.option("--grid", "grid", multiple=True, metavar="STATE=N", help="DP grid, e.g. bat.soc=401.")
+def size_command(topology, genome, space_ref, cycle_name, variables, bounds, tolerance, max_iterations, grid) -> None:
+    """Size components by pattern search on the score of ashev run (Table 7.1)."""
+    from .run import run
+    from .sizing import SizingSpec, size
+    from .topology import topology_from_dict
+
+    base = _topology_argument(topology, genome, space_ref)
+    present = [v for v in variables.split(",") if v and v in base.instances]
+    if not present:
+        raise InputError(f"none of {variables!r} is an instance of the topology", field="--vars")
+    lower, upper = _bounds_option(bounds, len(present))
+    spec = SizingSpec(present, lower, upper, tolerance=tolerance, max_iterations=max_iterations)
+    grids = _grid_option(grid)
+    template = base.spec.model_dump()
+
+    def evaluate(scales):
+        data = {**template, "instances": {k: dict(v) for k, v in template["instances"].items()}}
+        for name, factor in scales.items():
+            data["instances"][name]["scale"] = factor
+        result = run(topology_from_dict(data, source=base.source), cycle_name, grid=grids)
+        click.echo(f"  {', '.join(f'{k}={v:.3f}' for k, v in scales.items())}: {result.status} {result.score:.2f}",
+                   err=True)
+        return result.score
+
+    outcome = size(evaluate, spec)
+    click.echo("optimum: " + ", ".join(f"{k}={v:.4g}" for k, v in outcome.optimum.items()))
+    click.echo(f"score: {outcome.score:.3f}")
+    click.echo(f"evaluations: {outcome.evaluations} (iterations {outcome.iterations})")
+
+
+@cli.command("screen")
+@click.argument("plan")
+@click.option("--db", "db", required=True, type=click.Path(), help="SQLite results store (created or resumed).")
+@click.option("--workers", default=1, show_default=True, type=int, help="Local worker processes.")
+@click.option("--scheduler", default=None, help="Address of a Dask distributed scheduler (instead of local workers).")
+def screen_command(plan, db, workers, scheduler) -> None:
+    """Run a multi-stage screening plan; resumes from the store without recomputing."""
+    from .screen import load_plan, screen
+    from .store import Store
+
+    loaded = load_plan(plan)
+    store = Store(db)
+    try:
+        result = screen(loaded, store, workers=workers, scheduler=scheduler)
+    finally:
+        store.close()
+    for stage, counts in result.stages.items():
+        click.echo(f"stage {stage}: {counts['entered']} -> {counts['passed']} ({result.wall_s[stage]:.1f} s)")
+    click.echo(f"evaluated={result.evaluated} reused={result.reused}")
+
+
+@cli.command("results")
+@click.argument("db", type=click.Path(exists=True, dir_okay=False))
+@click.option("--plot", "plot_dir", default=None, type=click.Path(), help="Write the ranked-fuel plot here.")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+def results_command(db, plot_dir, as_json) -> None:
+    """Tables of a screening store like thesis Tables 7.2/7.3, and the ranked-fuel plot."""
+    from .report import results_report
+
+    report = results_report(db, plot_dir)
+    if as_json:
+        _emit_json(report)
+        return
+    for stage in report["stages"]:
+        click.echo(f"stage {stage['stage']} ({stage['plan']}): {stage['passed']} of {len(stage['rows'])} passed")
+        for i, row in enumerate(stage["rows"][:25], 1):
+            scales = ", ".join(f"{k}={v:.2f}" for k, v in sorted(row["scales"].items())) or "baseline"
+            click.echo(f"  {i:>3} {row['genome']} {row['status']:<15} {row['score']:>9.2f}  {row['class']:<24} "
+                       f"[{scales}]  {row['name']}")
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point: run the CLI, turning input errors into one line and exit status 2."""
     try:

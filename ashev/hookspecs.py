@@ -68,3 +68,11 @@ def ashev_space_dirs() -> Sequence[Path]:
 
     Receives nothing. Returns a sequence of directories; results of all plugins are collected.
     """
+
+
+@hookspec
+def ashev_plan_dirs() -> Sequence[Path]:
+    """Directories of screening plans (YAML) for ``ashev screen``, named by file stem.
+
+    Receives nothing. Returns a sequence of directories; results of all plugins are collected.
+    """

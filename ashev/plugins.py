@@ -72,6 +72,7 @@ class Registry:
     cycle_dirs: list[Path] = field(default_factory=list)
     topology_dirs: list[Path] = field(default_factory=list)
     space_dirs: list[Path] = field(default_factory=list)
+    plan_dirs: list[Path] = field(default_factory=list)
 
     def component_type(self, name: str) -> type[Component]:
         return self.component_types[name]
@@ -103,6 +104,7 @@ def build_registry(pm: pluggy.PluginManager) -> Registry:
     registry.cycle_dirs = _dirs(pm.hook.ashev_cycle_dirs())
     registry.topology_dirs = _dirs(pm.hook.ashev_topology_dirs())
     registry.space_dirs = _dirs(pm.hook.ashev_space_dirs())
+    registry.plan_dirs = _dirs(pm.hook.ashev_plan_dirs())
     return registry
 
 

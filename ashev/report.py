@@ -186,3 +186,44 @@ def enumeration_report(space_ref=None, *, assemble_each: bool = True, write_dir=
         "by_ones": {str(k): v for k, v in sorted(by_ones.items())},
         "genomes": rows,
     }
+
+
+def results_report(db, plot_dir=None) -> dict[str, Any]:
+    """Every stage of a store, ranked by score; optionally the ranked-score plot (Fig. 7.3)."""
+    from pathlib import Path
+
+    from .store import Store
+
+    store = Store(db)
+    try:
+        rows = store.stage_rows()
+    finally:
+        store.close()
+    stages: dict[tuple[str, str], list[dict]] = {}
+    for row in rows:
+        stages.setdefault((row["plan"], row["stage"]), []).append(row)
+    report = {"stages": []}
+    for (plan, stage), members in stages.items():
+        members.sort(key=lambda r: (r["score"], r["genome"]))
+        report["stages"].append({"plan": plan, "stage": stage, "passed": sum(r["passed"] for r in members),
+                                 "rows": members})
+    if plot_dir:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        Path(plot_dir).mkdir(parents=True, exist_ok=True)
+        for entry in report["stages"]:
+            fig, ax = plt.subplots(figsize=(8, 4))
+            scores = [r["score"] for r in entry["rows"]]
+            ax.plot(range(1, len(scores) + 1), scores, ".-")
+            ax.set_xlabel("topologies, ranked")
+            ax.set_ylabel("score (fuel [g] when passing)")
+            ax.set_title(f"{entry['plan']}: stage {entry['stage']}")
+            fig.tight_layout()
+            path = Path(plot_dir) / f"ranked_{entry['plan']}_{entry['stage']}.png"
+            fig.savefig(path, dpi=110)
+            plt.close(fig)
+            entry["plot"] = str(path)
+    return report

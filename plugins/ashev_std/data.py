@@ -31,3 +31,8 @@ def ashev_topology_dirs():
 @hookimpl
 def ashev_space_dirs():
     return [_package_dir("ashev_std.topologies.spaces")]
+
+
+@hookimpl
+def ashev_plan_dirs():
+    return [_package_dir("ashev_std.plans")]

@@ -1,0 +1,351 @@
+"""Multi-stage topology screening (thesis section 7.1), on a process pool or a Dask cluster.
+
+A plan (YAML) names a design space and stages. Each stage sizes the topologies that reached it
+(pattern search over the stage's variables and bounds, :mod:`ashev.sizing`) on its cycle with
+its DP grids, scores the optimum (Table 6.1) and keeps those that pass its rule: ``feasible``
+(no missing entries and a solution), and/or the ``best`` N by score; ``references`` always go on.
+
+The coordinating process runs every topology's pattern search at once and hands each poll's
+points to the workers; it alone writes the store, one evaluation at a time as results come
+back, so a screen killed at any moment resumes without recomputing anything (:mod:`ashev.store`).
+A topology whose table already misses entries is scored without running the DP.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from .errors import InputError
+from .sizing import PatternSearch, SizingSpec
+from .yamlio import read_yaml, validation_error
+
+
+class StageSpec(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    name: str
+    cycle: str
+    vars: list[str] = []
+    bounds: tuple[float, float] = (0.5, 2.0)
+    tolerance: float = Field(0.1, gt=0)
+    max_iterations: int = Field(100, ge=1)
+    initial_step: float = Field(0.5, gt=0)
+    grid: dict[str, int] = {}
+    controls: dict[str, Any] = {}
+    tolerance_soc: float | None = None
+    keep: str = "feasible"  # feasible | best | all
+    best: int | None = Field(None, ge=1)
+
+
+class PlanSpec(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    name: str | None = None
+    description: str = ""
+    space: str = "thesis"
+    genomes: list[str] | None = None
+    references: dict[str, str] = {}
+    stages: list[StageSpec]
+
+
+@dataclass
+class Plan:
+    name: str
+    spec: PlanSpec
+    source: str | None
+    space: Any
+    genomes: list[str]
+    references: dict[str, str]  # label -> genome
+
+
+def load_plan(path: str | Path) -> Plan:
+    """Read a plan and check every name in it before any work starts."""
+    from .cycles import load_cycle
+    from .genome import check_genome, enumerate_genomes, genome_of, load_space
+    from .plugins import default_registry
+    from .topology import load_topology
+
+    path = Path(path)
+    if not path.exists() and not path.suffix:
+        registry = default_registry()
+        for directory in getattr(registry, "plan_dirs", []):
+            if (Path(directory) / f"{path}.yaml").exists():
+                path = Path(directory) / f"{path}.yaml"
+    data = read_yaml(path)
+    if not isinstance(data, Mapping):
+        raise InputError("a plan must be a mapping", file=path)
+    try:
+        spec = PlanSpec.model_validate(data)
+    except ValidationError as exc:
+        raise validation_error(exc, file=path) from None
+    try:
+        space = load_space(spec.space)
+    except InputError as exc:
+        raise exc.located(file=path, field="space") from None
+    names = set(space.ports_of) | set(space.spec.instances)
+    for i, stage in enumerate(spec.stages):
+        where = f"stages[{i}]"
+        try:
+            load_cycle(stage.cycle)
+        except InputError as exc:
+            raise InputError(exc.message, file=path, field=f"{where}.cycle") from None
+        for var in stage.vars:
+            if var not in names:
+                raise InputError(f"unknown variable {var!r} (instances of the space: {', '.join(sorted(names))})",
+                                 file=path, field=f"{where}.vars")
+        if stage.keep not in ("feasible", "best", "all"):
+            raise InputError("keep is one of feasible, best, all", file=path, field=f"{where}.keep")
+        if stage.keep == "best" and stage.best is None:
+            raise InputError("keep: best needs 'best: N'", file=path, field=f"{where}.best")
+    genomes = spec.genomes if spec.genomes is not None else list(enumerate_genomes(space))
+    for k, genome in enumerate(genomes):
+        try:
+            check_genome(space, genome)
+        except InputError as exc:
+            raise InputError(exc.message, file=path, field=f"genomes[{k}]") from None
+    references = {}
+    for label, ref in spec.references.items():
+        if set(ref) <= {"0", "1"}:
+            check_genome(space, ref, file=str(path))
+            references[label] = ref
+        else:
+            try:
+                references[label] = genome_of(space, load_topology(ref))
+            except InputError as exc:
+                raise InputError(exc.message, file=path, field=f"references.{label}") from None
+    for genome in references.values():
+        if genome not in genomes:
+            genomes.append(genome)
+    return Plan(spec.name or path.stem, spec, str(path), space, genomes, references)
+
+
+# -- one evaluation (runs in a worker) -------------------------------------------------------
+def _init_worker() -> None:
+    """One compute thread per worker: the pool, not numba, uses the cores."""
+    os.environ["NUMBA_NUM_THREADS"] = "1"
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+
+def evaluate_point(task: dict[str, Any]) -> dict[str, Any]:
+    """Size one topology at one point and score it: the unit of work of a screen."""
+    start = time.perf_counter()
+    import ashev
+    from .run import run
+
+    spec = {k: v for k, v in task["topology"].items()}
+    instances = {name: dict(entry) for name, entry in spec["instances"].items()}
+    for name, factor in task["scales"].items():
+        if name in instances:
+            instances[name]["scale"] = factor
+    spec["instances"] = instances
+    if task.get("tolerance_soc"):
+        spec["dp"] = {"tolerance": task["tolerance_soc"]}
+    # A stage's grid settings apply to the controls each topology has (a parallel hybrid has no
+    # free engine speed); the structure is cached, so this assembly costs little.
+    controls = ashev.assemble(ashev.topology_from_dict(spec)).controls
+    spec["controls"] = {k: v for k, v in task.get("controls", {}).items() if k in controls}
+    topology = ashev.topology_from_dict(spec, source=task.get("label"))
+    result = run(topology, task["cycle"], grid=task.get("grid") or None)
+    return {
+        "status": result.status,
+        "score": float(result.score),
+        "fuel_g": result.costs.get("fuel_g"),
+        "final_state": {k: v["final"] for k, v in result.states.items()},
+        "missed_steps": len(result.missed_steps),
+        "seconds": time.perf_counter() - start,
+    }
+
+
+# -- executors --------------------------------------------------------------------------------
+class LocalExecutor:
+    """A process pool with one compute thread per worker."""
+
+    def __init__(self, workers: int):
+        import multiprocessing
+
+        self.pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
+                                        initializer=_init_worker)
+
+    def submit(self, task):
+        return self.pool.submit(evaluate_point, task)
+
+    def wait(self, futures):
+        done, _ = wait(futures, return_when=FIRST_COMPLETED)
+        return done
+
+    def close(self):
+        self.pool.shutdown(cancel_futures=True)
+
+
+class DaskExecutor:
+    """The same work on a Dask distributed cluster."""
+
+    def __init__(self, address):
+        from distributed import Client
+
+        self.client = address if hasattr(address, "submit") else Client(address)
+        self.owned = not hasattr(address, "submit")
+
+    def submit(self, task):
+        return self.client.submit(evaluate_point, task, pure=False)
+
+    def wait(self, futures):
+        from distributed import wait as dask_wait
+
+        return dask_wait(list(futures), return_when="FIRST_COMPLETED").done
+
+    def close(self):
+        if self.owned:
+            self.client.close()
+
+
+# -- the coordinator --------------------------------------------------------------------------
+@dataclass
+class ScreenResult:
+    evaluated: int = 0
+    reused: int = 0
+    stages: dict[str, dict[str, Any]] = field(default_factory=dict)
+    wall_s: dict[str, float] = field(default_factory=dict)
+
+
+def evaluation_key(topology: dict, scales: dict, stage: StageSpec, cycle_digest: str, context: dict) -> str:
+    from .store import digest
+
+    return digest({
+        "topology": topology, "scales": {k: round(v, 9) for k, v in sorted(scales.items())},
+        "cycle": cycle_digest, "grid": stage.grid, "controls": stage.controls, "tolerance": stage.tolerance_soc,
+        **context,
+    })
+
+
+def screen(plan: Plan, store, *, workers: int = 1, scheduler=None, progress: bool = False) -> ScreenResult:
+    """Run every stage of ``plan``, storing each evaluation in ``store`` as it finishes."""
+    import numpy as np
+
+    from .classify import classify, name
+    from .cycles import load_cycle
+    from .genome import parse_genome, topology_dict
+    from .plugins import default_registry
+    from .store import digest, files_digest, versions
+
+    registry = default_registry()
+    context = {
+        "catalogue": files_digest(p for d in registry.catalogue_dirs for p in Path(d).glob("*.yaml")),
+        "versions": versions(),
+    }
+    executor = DaskExecutor(scheduler) if scheduler is not None else LocalExecutor(workers)
+    result = ScreenResult()
+    survivors = list(plan.genomes)
+    starts: dict[str, dict[str, float]] = {}
+    try:
+        for stage in plan.spec.stages:
+            began = time.perf_counter()
+            cycle = load_cycle(stage.cycle)
+            cycle_digest = digest([np.asarray(cycle.speed_m_per_s).tolist(), np.asarray(cycle.grade).tolist()])
+            searches, topologies, counts = {}, {}, {}
+            for genome in survivors:
+                topo = topology_dict(plan.space, genome)
+                topologies[genome] = topo
+                variables = [v for v in stage.vars if v in topo["instances"]]
+                start = [starts.get(genome, {}).get(v, 1.0) for v in variables]
+                lo, hi = stage.bounds
+                start = [min(max(s, lo), hi) for s in start]
+                spec = SizingSpec.uniform(variables, lo, hi, start=start, tolerance=stage.tolerance,
+                                          max_iterations=stage.max_iterations, initial_step=stage.initial_step) \
+                    if variables else None
+                searches[genome] = PatternSearch(spec) if spec else None
+                counts[genome] = 0
+            pending: dict[Any, tuple[str, tuple, str]] = {}
+            waiting: set[tuple[str, tuple]] = set()
+
+            def scales_at(genome, point):
+                """Factors of an evaluation: this stage's point over the last stage's optimum."""
+                search = searches[genome]
+                sized = dict(zip(search.spec.variables, point)) if search else {}
+                return {**starts.get(genome, {}), **sized}
+
+            def pump(genome):
+                """Submit what the genome's search needs; answer from the store what it has."""
+                search = searches[genome]
+                while True:
+                    if search:
+                        points = [p for p in search.ask() if (genome, p) not in waiting]
+                    else:
+                        points = [()] if () not in outcomes.get(genome, {}) and (genome, ()) not in waiting else []
+                    answered = {}
+                    for point in points:
+                        scales = scales_at(genome, point)
+                        key = evaluation_key(topologies[genome], scales, stage, cycle_digest, context)
+                        stored = store.get(key)
+                        if stored is not None:
+                            result.reused += 1
+                            answered[point] = stored
+                            continue
+                        task = {"topology": topologies[genome], "scales": scales, "cycle": stage.cycle,
+                                "grid": stage.grid, "controls": stage.controls,
+                                "tolerance_soc": stage.tolerance_soc, "label": f"{plan.name}:{stage.name}:{genome}"}
+                        pending[executor.submit(task)] = (genome, point, key)
+                        waiting.add((genome, point))
+                    if not answered:
+                        return
+                    record(genome, answered)
+
+            def record(genome, values):
+                counts[genome] += len(values)
+                outcomes.setdefault(genome, {}).update(values)
+                if searches[genome]:
+                    searches[genome].tell({p: v["score"] for p, v in values.items()})
+
+            outcomes: dict[str, dict[tuple, dict]] = {}
+            for genome in survivors:
+                pump(genome)
+            while pending:
+                for future in executor.wait(list(pending)):
+                    genome, point, key = pending.pop(future)
+                    waiting.discard((genome, point))
+                    value = future.result()
+                    store.put(key, plan.name, stage.name, genome, scales_at(genome, point), stage.cycle, value)
+                    result.evaluated += 1
+                    record(genome, {point: value})
+                    pump(genome)
+            rows = []
+            for genome in survivors:
+                search = searches[genome]
+                point = search.best[0] if search else ()
+                value = outcomes[genome][point]
+                partition = parse_genome(plan.space, genome)
+                rows.append({"genome": genome, "status": value["status"], "score": value["score"],
+                             "scales": scales_at(genome, point), "evaluations": counts[genome],
+                             "class": classify(plan.space, partition), "name": name(plan.space, partition)})
+            passed = _pass_rule(stage, rows, set(plan.references.values()))
+            for row in rows:
+                row["passed"] = row["genome"] in passed
+                store.put_stage(plan.name, stage.name, row["genome"], row)
+            survivors = [g for g in survivors if g in passed]
+            starts = {row["genome"]: row["scales"] for row in rows}
+            result.stages[stage.name] = {"entered": len(rows), "passed": len(survivors)}
+            result.wall_s[stage.name] = time.perf_counter() - began
+    finally:
+        executor.close()
+    return result
+
+
+FEASIBLE = {"pass", "soc_off_target"}
+
+
+def _pass_rule(stage: StageSpec, rows: list[dict], references: set[str]) -> set[str]:
+    feasible = [r for r in rows if r["status"] in FEASIBLE]
+    if stage.keep == "all":
+        chosen = rows
+    elif stage.keep == "best":
+        chosen = sorted(feasible, key=lambda r: (r["score"], r["genome"]))[: stage.best]
+    else:
+        chosen = feasible
+    return {r["genome"] for r in chosen} | (references & {r["genome"] for r in rows})

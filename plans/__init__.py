@@ -1,0 +1,1 @@
+"""Packaged as ashev_std.plans: screening plans."""

@@ -1,0 +1,41 @@
+name: thesis
+description: >-
+  The thesis's screening (section 7.1, Table 7.1): every genome of the thesis's space; sized on
+  the hardest US06 acceleration (ICE, EM, GEN), then on the PNGV goals (all five factors), the
+  best 20 then on PNGV + HWFET with wider bounds, with the Prius-like powersplit and the series
+  always included. Stages 1 and 2 use coarser DP grids than stage 3 (stated per stage).
+space: thesis
+references:
+  prius: powersplit
+  series: series
+stages:
+  - name: us06
+    cycle: us06_segment
+    vars: [ice, em, gen]
+    bounds: [0.5, 2.0]
+    tolerance: 0.1
+    max_iterations: 100
+    grid: {bat.soc: 201}
+    controls: {ice.shaft.torque: 11, ice.shaft.speed: 11}
+    keep: feasible
+  - name: pngv
+    cycle: pngv
+    vars: [ice, em, gen, gb, bat]
+    bounds: [0.5, 2.0]
+    grid: {bat.soc: 401}
+    controls: {ice.shaft.torque: 16, ice.shaft.speed: 16}
+    keep: feasible
+  - name: pngv_best20
+    cycle: pngv
+    vars: []
+    grid: {bat.soc: 401}
+    controls: {ice.shaft.torque: 16, ice.shaft.speed: 16}
+    keep: best
+    best: 20
+  - name: pngv_hwfet
+    cycle: pngv_hwfet
+    vars: [ice, em, gen, gb, bat]
+    bounds: [0.25, 2.0]
+    grid: {bat.soc: 1001}
+    controls: {ice.shaft.torque: 21, ice.shaft.speed: 25}
+    keep: all

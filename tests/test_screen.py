@@ -1,0 +1,146 @@
+"""Sizing by pattern search, the results store, screening plans, resumption and Dask."""
+
+from __future__ import annotations
+
+import os
+import signal
+import sqlite3
+import subprocess
+import sys
+import time
+
+import pytest
+
+from ashev.cli import main
+from ashev.errors import InputError
+from ashev.screen import load_plan, screen
+from ashev.sizing import PatternSearch, SizingSpec, size
+from ashev.store import Store
+
+QUICK_GENOMES = [
+    "101010000010000100000101000000000000111",
+    "101000010010000001000000000000000000101",
+]
+
+
+def test_pattern_search_finds_a_bowl_minimum_on_the_mesh():
+    calls = []
+
+    def bowl(scales):
+        calls.append(tuple(scales.values()))
+        return (scales["a"] - 1.625) ** 2 + (scales["b"] - 0.75) ** 2
+
+    result = size(bowl, SizingSpec.uniform(["a", "b"], 0.5, 2.0, tolerance=0.1, max_iterations=100))
+    assert result.optimum == {"a": 1.625, "b": 0.75}  # on the 1/8 mesh of start 1 and step 0.5
+    assert result.evaluations == len(calls) == len(set(calls))  # a revisited point costs nothing
+
+
+def test_pattern_search_respects_bounds_and_iteration_limit():
+    search = PatternSearch(SizingSpec.uniform(["x"], 0.5, 2.0, max_iterations=2))
+    search.tell({search.ask()[0]: 5.0})
+    while not search.done:
+        search.tell({p: 10.0 - p[0] for p in search.ask()})
+    assert search.iterations == 2
+    assert all(0.5 <= p[0] <= 2.0 for p in search.values)
+
+
+def write_plan(tmp_path, stages, genomes=QUICK_GENOMES, extra=""):
+    lines = ["name: test", "space: thesis", "genomes:"] + [f"  - '{g}'" for g in genomes] + [extra, "stages:"]
+    path = tmp_path / "plan.yaml"
+    path.write_text("\n".join(lines) + "\n" + stages)
+    return path
+
+
+STAGES = """\
+  - name: one
+    cycle: hwfet_start
+    vars: [ice, em]
+    tolerance: 0.25
+    max_iterations: 2
+    grid: {bat.soc: 51}
+    controls: {ice.shaft.torque: 7, ice.shaft.speed: 7}
+    tolerance_soc: 0.005
+    keep: best
+    best: 1
+"""
+
+
+@pytest.mark.parametrize("stages, field", [
+    (STAGES.replace("hwfet_start", "nowhere"), "stages[0].cycle"),
+    (STAGES.replace("[ice, em]", "[ice, flux]"), "stages[0].vars"),
+    (STAGES.replace("keep: best", "keep: some"), "stages[0].keep"),
+    (STAGES + "    colour: red\n", "stages.0.colour"),
+])
+def test_bad_plans_fail_before_any_work(tmp_path, stages, field, capsys):
+    path = write_plan(tmp_path, stages)
+    db = tmp_path / "store.db"
+    assert main(["screen", str(path), "--db", str(db)]) == 2
+    err = capsys.readouterr().err
+    assert str(path) in err and field in err
+    assert not db.exists() or Store(db).count() == 0
+
+
+def test_bad_genome_in_a_plan(tmp_path):
+    path = write_plan(tmp_path, STAGES, genomes=["1111"])
+    with pytest.raises(InputError, match="genomes"):
+        load_plan(path)
+
+
+def test_screen_stores_every_evaluation_and_resumes(tmp_path):
+    plan = load_plan(write_plan(tmp_path, STAGES))
+    store = Store(tmp_path / "store.db")
+    first = screen(plan, store, workers=1)
+    assert first.evaluated > 0 and first.reused == 0
+    assert store.count() == first.evaluated
+    assert first.stages["one"] == {"entered": 2, "passed": 1}
+    again = screen(plan, store, workers=1)
+    assert again.evaluated == 0 and again.reused >= first.evaluated
+    rows = {r["genome"]: r for r in store.stage_rows("test")}
+    assert sum(r["passed"] for r in rows.values()) == 1
+    store.close()
+
+
+def test_killed_screen_recomputes_nothing_it_stored(tmp_path):
+    path = write_plan(tmp_path, STAGES.replace("max_iterations: 2", "max_iterations: 4"))
+    db = tmp_path / "killed.db"
+    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    process = subprocess.Popen([sys.executable, "-m", "ashev", "screen", str(path), "--db", str(db)],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env, start_new_session=True)
+    deadline = time.time() + 240
+    stored = 0
+    while time.time() < deadline and process.poll() is None:
+        time.sleep(0.5)
+        if db.exists():
+            try:
+                stored = sqlite3.connect(db).execute("SELECT COUNT(*) FROM evaluations").fetchone()[0]
+            except sqlite3.OperationalError:
+                stored = 0
+            if stored >= 3:
+                break
+    os.killpg(process.pid, signal.SIGKILL)
+    process.wait()
+    assert stored >= 3, "the screen stored nothing before it was killed"
+    store = Store(db)
+    before = store.count()
+    result = screen(load_plan(path), store, workers=1)
+    assert result.reused >= before
+    assert store.count() == before + result.evaluated
+    # Nothing stored was computed again: a fresh run over the completed store evaluates nothing.
+    assert screen(load_plan(path), store, workers=1).evaluated == 0
+    store.close()
+
+
+def test_dask_gives_the_same_results_as_the_local_pool(tmp_path):
+    distributed = pytest.importorskip("distributed")
+    plan = load_plan(write_plan(tmp_path, STAGES))
+    local = Store(tmp_path / "local.db")
+    screen(plan, local, workers=1)
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        remote = Store(tmp_path / "dask.db")
+        screen(plan, remote, scheduler=client)
+    strip = lambda rows: sorted((r["genome"], r["status"], round(r["score"], 9), tuple(sorted(r["scales"].items())),
+                                 r["passed"]) for r in rows)
+    assert strip(local.stage_rows()) == strip(remote.stage_rows())
+    local.close()
+    remote.close()
