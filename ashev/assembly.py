@@ -142,12 +142,13 @@ _STRUCTURE_CACHE: dict[tuple, ModeSolution] = {}
 
 
 def _structure_key(system: SystemEquations) -> tuple:
+    # sympy expressions hash and compare structurally, which is far cheaper than printing.
     return (
-        tuple(sorted(eq.text() for eq in system.equations)),
-        tuple(map(str, system.variables)),
-        tuple(map(str, system.exogenous)),
-        tuple(map(str, system.required)),
-        tuple(map(str, system.candidates)),
+        tuple((eq.expr, eq.output) for eq in system.equations),
+        tuple(system.variables),
+        tuple(system.exogenous),
+        tuple(system.required),
+        tuple(system.candidates),
     )
 
 

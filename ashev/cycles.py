@@ -306,7 +306,19 @@ def load_cycle(name_or_path: str | Path, *, registry: Registry | None = None) ->
     path = _find(name, directories)
     if path is None:
         raise _unknown(name, _known_names(directories))
-    return _load_file(path, registry, ())
+    # A screen loads the same few cycles thousands of times: keep what was parsed, keyed by
+    # the files' modification times (a composition's parts included through its own key).
+    key = (str(path), path.stat().st_mtime_ns, tuple(str(d) for d in directories))
+    cycle = _PARSED.get(key)
+    if cycle is None:
+        cycle = _load_file(path, registry, ())
+        if len(_PARSED) > 64:
+            _PARSED.clear()
+        _PARSED[key] = cycle
+    return cycle
+
+
+_PARSED: dict[tuple, Cycle] = {}
 
 
 def _load_file(path: Path, registry: Registry | None, chain: tuple[Path, ...]) -> Cycle:

@@ -202,6 +202,7 @@ def run(
     variant: str | None = None,
     progress: bool = False,
     fail_value: float = FAIL_VALUE,
+    skip_unknown_controls: bool = False,
 ) -> RunResult:
     """Optimal energy management of a topology over a cycle (or a replayed control sequence).
 
@@ -229,7 +230,8 @@ def run(
                          message="no valid set of drivers: the topology cannot be solved", timings=timings, model=model)
 
     t = time.perf_counter()
-    grids = grid_settings(topology.spec.controls if topology.spec else {}, model, file=topology.source)
+    grids = grid_settings(topology.spec.controls if topology.spec else {}, model, file=topology.source,
+                          skip_unknown=skip_unknown_controls)
     table = build_table(model, cyc, grids)
     timings["table"] = time.perf_counter() - t
 

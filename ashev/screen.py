@@ -148,11 +148,10 @@ def evaluate_point(task: dict[str, Any]) -> dict[str, Any]:
     if task.get("tolerance_soc"):
         spec["dp"] = {"tolerance": task["tolerance_soc"]}
     # A stage's grid settings apply to the controls each topology has (a parallel hybrid has no
-    # free engine speed); the structure is cached, so this assembly costs little.
-    controls = ashev.assemble(ashev.topology_from_dict(spec)).controls
-    spec["controls"] = {k: v for k, v in task.get("controls", {}).items() if k in controls}
+    # free engine speed).
+    spec["controls"] = task.get("controls", {})
     topology = ashev.topology_from_dict(spec, source=task.get("label"))
-    result = run(topology, task["cycle"], grid=task.get("grid") or None)
+    result = run(topology, task["cycle"], grid=task.get("grid") or None, skip_unknown_controls=True)
     return {
         "status": result.status,
         "score": float(result.score),

@@ -31,12 +31,20 @@ class GridSetting:
     upper: float | None = None
 
 
-def grid_settings(raw: Mapping[str, Any], model: Model, *, file: str | None = None) -> dict[str, GridSetting]:
-    """Validate ``controls:`` settings (``name: N`` or ``name: {points, lower, upper}``)."""
+def grid_settings(
+    raw: Mapping[str, Any], model: Model, *, file: str | None = None, skip_unknown: bool = False
+) -> dict[str, GridSetting]:
+    """Validate ``controls:`` settings (``name: N`` or ``name: {points, lower, upper}``).
+
+    ``skip_unknown`` ignores settings of controls this model does not have (a screening stage
+    sets grids for every topology of a space).
+    """
     specs = model.control_specs()
     settings = {}
     for name, value in raw.items():
         where = f"controls.{name}"
+        if name not in specs and skip_unknown:
+            continue
         if name not in specs:
             known = ", ".join(specs) or "none"
             raise InputError(f"unknown control {name!r} (controls of this model: {known})", file=file, field=where)
