@@ -39,7 +39,7 @@ class StageSpec(BaseModel):
     initial_step: float = Field(0.5, gt=0)
     grid: dict[str, int] = {}
     controls: dict[str, Any] = {}
-    tolerance_soc: float | None = None
+    terminal_tolerance: float | None = None
     keep: str = "feasible"  # feasible | best | all
     best: int | None = Field(None, ge=1)
 
@@ -145,8 +145,8 @@ def evaluate_point(task: dict[str, Any]) -> dict[str, Any]:
         if name in instances:
             instances[name]["scale"] = factor
     spec["instances"] = instances
-    if task.get("tolerance_soc"):
-        spec["dp"] = {"tolerance": task["tolerance_soc"]}
+    if task.get("terminal_tolerance"):
+        spec["dp"] = {"tolerance": task["terminal_tolerance"]}
     # A stage's grid settings apply to the controls each topology has (a parallel hybrid has no
     # free engine speed).
     spec["controls"] = task.get("controls", {})
@@ -219,7 +219,7 @@ def evaluation_key(topology: dict, scales: dict, stage: StageSpec, cycle_digest:
 
     return digest({
         "topology": topology, "scales": {k: round(v, 9) for k, v in sorted(scales.items())},
-        "cycle": cycle_digest, "grid": stage.grid, "controls": stage.controls, "tolerance": stage.tolerance_soc,
+        "cycle": cycle_digest, "grid": stage.grid, "controls": stage.controls, "tolerance": stage.terminal_tolerance,
         **context,
     })
 
@@ -289,7 +289,7 @@ def screen(plan: Plan, store, *, workers: int = 1, scheduler=None, progress: boo
                             continue
                         task = {"topology": topologies[genome], "scales": scales, "cycle": stage.cycle,
                                 "grid": stage.grid, "controls": stage.controls,
-                                "tolerance_soc": stage.tolerance_soc, "label": f"{plan.name}:{stage.name}:{genome}"}
+                                "terminal_tolerance": stage.terminal_tolerance, "label": f"{plan.name}:{stage.name}:{genome}"}
                         pending[executor.submit(task)] = (genome, point, key)
                         waiting.add((genome, point))
                     if not answered:

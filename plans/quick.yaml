@@ -21,13 +21,13 @@ stages:
     max_iterations: 3
     grid: {bat.soc: 101}
     controls: {ice.shaft.torque: 9, ice.shaft.speed: 9}
-    tolerance_soc: 0.005
+    terminal_tolerance: 0.005
     keep: feasible
   - name: best
     cycle: hwfet_start
     vars: []
     grid: {bat.soc: 101}
     controls: {ice.shaft.torque: 9, ice.shaft.speed: 9}
-    tolerance_soc: 0.005
+    terminal_tolerance: 0.005
     keep: best
     best: 3

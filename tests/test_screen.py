@@ -59,7 +59,7 @@ STAGES = """\
     max_iterations: 2
     grid: {bat.soc: 51}
     controls: {ice.shaft.torque: 7, ice.shaft.speed: 7}
-    tolerance_soc: 0.005
+    terminal_tolerance: 0.005
     keep: best
     best: 1
 """
