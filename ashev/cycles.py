@@ -668,8 +668,8 @@ def list_cycles(registry: Registry | None = None) -> list[dict[str, Any]]:
 
     Examples
     --------
-    >>> [row["name"] for row in list_cycles()][:2]
-    ['hwfet', 'pngv']
+    >>> [row["name"] for row in list_cycles()][:3]
+    ['hwfet', 'hwfet_start', 'pngv']
     """
     rows = []
     for name, path in cycle_files(registry).items():
