@@ -37,5 +37,7 @@ stages:
     vars: [ice, em, gen, gb, bat]
     bounds: [0.25, 2.0]
     grid: {bat.soc: 1001}
-    controls: {ice.shaft.torque: 21, ice.shaft.speed: 25}
+    # >= 500 control combinations for every class: 41 x 5 gears x 3 brake fractions = 615 for a
+    # parallel hybrid, 41 x 13 x 3 = 1599 where the engine speed is free.
+    controls: {ice.shaft.torque: 41, ice.shaft.speed: 13}
     keep: all
