@@ -111,7 +111,6 @@ def classify_shifts(next_state, grid, shift, first, last):
 @njit(cache=True)
 def non_increasing(J, lo, hi, lo_J, hi_J, x0, h):
     """Whether the cost-to-go of one slice never rises with the state over [lo, hi]."""
-    n = J.shape[0]
     inv_h = 1.0 / h
     lo_fast, hi_fast = _fast_range(lo, hi, x0, h, inv_h)
     a = int(round((lo_fast - x0) * inv_h))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+from pathlib import Path
 
 # Only the ashev distribution's own plugins load unless a test asks for more.
 os.environ.setdefault("ASHEV_DISABLE_PLUGIN_AUTOLOAD", "1")

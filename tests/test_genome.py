@@ -7,7 +7,6 @@ import json
 
 import numpy as np
 import pytest
-import sympy
 
 import ashev
 from ashev.assembly import interconnection, system_equations
