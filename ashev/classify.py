@@ -136,15 +136,27 @@ def name(space: DesignSpace, partition: Partition) -> str:
         splitter = next(s for s in layout.splitters if layout.node_of[layout.transmissions[s][0]] in layout.reachable(out))
         branches = []
         output_branch = None
+        on_gears = set()
         for port in layout.transmissions[splitter]:
-            side = layout.reachable(layout.node_of[port], blocked={splitter})
-            if out in side:
-                output_branch = space.label(port)
-            movers = [upper[m] for m in layout.movers_on(side) if m not in behind_all or out in side]
-            if movers and out not in side:
-                branches.append(f"{'-'.join(movers)} on {space.label(port)}")
+            node = layout.node_of[port]
+            movers = layout.movers_on({node})  # movers on the gear's own shaft
+            on_gears.update(movers)
+            if out in layout.reachable(node, blocked={splitter}):
+                output_branch = space.label(port) + ("" if node == out else " (through the gearbox)")
+                if movers:
+                    where = "the output" if node == out else space.label(port)
+                    branches.append(f"{'-'.join(upper[m] for m in movers)} on {where}")
             elif movers:
-                branches.append(f"{'-'.join(movers)} on the output")
+                branches.append(f"{'-'.join(upper[m] for m in movers)} on {space.label(port)}")
+        on_output = [m for m in layout.movers_on({out}) if m not in on_gears]
+        if on_output:
+            branches.append(f"{'-'.join(upper[m] for m in on_output)} on the output")
+        # Behind a gearbox, only what the gears' own shafts do not already say.
+        pre = defaultdict(list)
+        for mover, mark in behind_all.items():
+            if mover not in on_gears:
+                pre[mark].append(upper[mover])
+        pre_words = [f"pre-gearbox {mark} {'-'.join(ms)}" for mark, ms in pre.items()]
         text = f"Powersplit with {output_branch} output" + (", " + ", ".join(branches) if branches else "")
         if (not layout.ratio_stages and output_branch == "Ring" and "ICE on PC" in branches and "GEN on Sun" in branches
                 and "EM on the output" in branches):
