@@ -22,7 +22,7 @@ from pydantic import BaseModel, ConfigDict, ValidationError
 from .component import Component
 from .errors import InputError
 from .plugins import Registry
-from .yamlio import read_yaml, validation_error
+from .yamlio import read_yaml, validated, validation_error
 
 
 class _EntryFile(BaseModel):
@@ -76,13 +76,7 @@ class Catalogue:
 
 
 def load_entry(path: Path) -> CatalogueEntry:
-    data = read_yaml(path)
-    if not isinstance(data, dict):
-        raise InputError("a catalogue entry must be a mapping", file=path)
-    try:
-        parsed = _EntryFile.model_validate(data)
-    except ValidationError as exc:
-        raise validation_error(exc, file=path) from None
+    parsed = validated(read_yaml(path), _EntryFile, file=path, what="a catalogue entry")
     return CatalogueEntry(
         name=parsed.name or path.stem,
         type=parsed.type,

@@ -30,12 +30,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterator, Mapping
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field
 
 from .errors import InputError
 from .plugins import Registry, default_registry
 from .topology import PortRef
-from .yamlio import read_yaml, validation_error
+from .yamlio import read_yaml, validated
 
 
 class DomainSpec(BaseModel):
@@ -119,12 +119,7 @@ def load_space(name_or_path: str | Path | None = None, *, registry: Registry | N
 
 def space_from_dict(data: Any, *, source: str | None = None, registry: Registry | None = None) -> DesignSpace:
     registry = registry or default_registry()
-    if not isinstance(data, Mapping):
-        raise InputError("a design space must be a mapping", file=source)
-    try:
-        spec = SpaceSpec.model_validate(data)
-    except ValidationError as exc:
-        raise validation_error(exc, file=source) from None
+    spec = validated(data, SpaceSpec, file=source, what="a design space")
     from .catalogue import build_component, load_catalogue
 
     catalogue = load_catalogue(registry)

@@ -18,13 +18,13 @@ import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field
 
 from .errors import InputError
 from .sizing import PatternSearch, SizingSpec
-from .yamlio import read_yaml, validation_error
+from .yamlio import read_yaml, validated
 
 
 class StageSpec(BaseModel):
@@ -78,13 +78,7 @@ def load_plan(path: str | Path) -> Plan:
         for directory in getattr(registry, "plan_dirs", []):
             if (Path(directory) / f"{path}.yaml").exists():
                 path = Path(directory) / f"{path}.yaml"
-    data = read_yaml(path)
-    if not isinstance(data, Mapping):
-        raise InputError("a plan must be a mapping", file=path)
-    try:
-        spec = PlanSpec.model_validate(data)
-    except ValidationError as exc:
-        raise validation_error(exc, file=path) from None
+    spec = validated(read_yaml(path), PlanSpec, file=path, what="a plan")
     try:
         space = load_space(spec.space)
     except InputError as exc:

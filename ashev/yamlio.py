@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import yaml
 from pydantic import ValidationError
@@ -39,3 +39,17 @@ def validation_error(exc: ValidationError, *, file: str | Path | None, prefix: s
     elif first["type"] == "missing":
         message = "required field is missing"
     return InputError(message, file=file, field=field or None)
+
+
+Model = TypeVar("Model")
+
+
+def validated(data: Any, model: type[Model], *, file: str | Path | None, what: str) -> Model:
+    """``data`` (what a YAML file held) checked against a pydantic ``model``; errors name the
+    file and the first offending field."""
+    if not isinstance(data, dict):
+        raise InputError(f"{what} must be a mapping", file=file)
+    try:
+        return model.model_validate(data)
+    except ValidationError as exc:
+        raise validation_error(exc, file=file) from None
