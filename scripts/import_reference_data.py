@@ -180,26 +180,36 @@ def mg1(data: Path) -> None:
     })
 
 
+def battery_parameters(table, columns: tuple[str, str, str, str], *, modules: int, v_min: float,
+                       v_max: float) -> dict:
+    """The battery parameters both NiMH entries share; ``columns`` name the SOC, OCV, discharge
+    and charge resistance columns of the source table (per module, or per pack when modules=1)."""
+    soc, ocv, r_dis, r_chg = columns
+    return {
+        "soc": Flow(float(r[soc]) for r in table),
+        "module_ocv_v": Flow(float(r[ocv]) for r in table),
+        "module_discharge_resistance_ohm": Flow(float(r[r_dis]) for r in table),
+        "module_charge_resistance_ohm": Flow(float(r[r_chg]) for r in table),
+        "modules_in_series": modules,
+        "capacity_ah": 6.5,
+        "nominal_voltage_v": 201.6,
+        "module_min_voltage_v": v_min,
+        "module_max_voltage_v": v_max,
+        "coulombic_efficiency": 0.905,
+        "inverter_efficiency": 0.95,
+        "mass_kg": 35.7,
+    }
+
+
 def battery(data: Path) -> None:
     table = rows(data / "battery_ocv_rint_ESS_NIMH6.csv")
     dump("battery_nimh_6_5ah", {
         "name": "battery_nimh_6_5ah",
         "type": "battery",
         "description": "NiMH pack of 28 six-cell modules (168 cells, 201.6 V nominal), 6.5 Ah",
-        "parameters": {
-            "soc": Flow(float(r["soc"]) for r in table),
-            "module_ocv_v": Flow(float(r["voc_module_V"]) for r in table),
-            "module_discharge_resistance_ohm": Flow(float(r["r_dis_module_ohm"]) for r in table),
-            "module_charge_resistance_ohm": Flow(float(r["r_chg_module_ohm"]) for r in table),
-            "modules_in_series": 28,
-            "capacity_ah": 6.5,
-            "nominal_voltage_v": 201.6,
-            "module_min_voltage_v": 6.0,
-            "module_max_voltage_v": 9.0,
-            "coulombic_efficiency": 0.905,
-            "inverter_efficiency": 0.95,
-            "mass_kg": 35.7,
-        },
+        "parameters": battery_parameters(
+            table, ("soc", "voc_module_V", "r_dis_module_ohm", "r_chg_module_ohm"), modules=28, v_min=6.0, v_max=9.0
+        ),
         "sources": [
             f"Module OCV and charge/discharge resistance vs SOC, voltage limits 6-9 V per module, coulombic efficiency "
             f"0.905: {ADVISOR} data/energy_storage/ESS_NIMH6.m (spiral-wound NiMH module, NREL HPPC test 2001, 25 C), "
@@ -220,20 +230,9 @@ def battery_2010(data: Path) -> None:
         "name": "battery_prius2010_6_5ah",
         "type": "battery",
         "description": "2010 Prius NiMH pack (28 prismatic modules, 201.6 V nominal, 6.5 Ah), whole-pack OCV and resistance",
-        "parameters": {
-            "soc": Flow(float(r["soc"]) for r in table),
-            "module_ocv_v": Flow(float(r["voc_pack_V"]) for r in table),
-            "module_discharge_resistance_ohm": Flow(float(r["r_dis_pack_ohm"]) for r in table),
-            "module_charge_resistance_ohm": Flow(float(r["r_chg_pack_ohm"]) for r in table),
-            "modules_in_series": 1,
-            "capacity_ah": 6.5,
-            "nominal_voltage_v": 201.6,
-            "module_min_voltage_v": 168.0,
-            "module_max_voltage_v": 252.0,
-            "coulombic_efficiency": 0.905,
-            "inverter_efficiency": 0.95,
-            "mass_kg": 35.7,
-        },
+        "parameters": battery_parameters(
+            table, ("soc", "voc_pack_V", "r_dis_pack_ohm", "r_chg_pack_ohm"), modules=1, v_min=168.0, v_max=252.0
+        ),
         "sources": [
             "Whole-pack OCV and charge/discharge resistance vs SOC (the 'module' fields hold the pack, modules_in_series 1): "
             "GitHub huckl3b3rry87/Powertrain-Design2 @ 0ef9584f, Components/Battery_int.m ('Battery Parameters, "

@@ -307,16 +307,20 @@ BROKEN_CSV = {
 }
 
 
-@pytest.mark.parametrize("case", sorted(BROKEN_CSV))
-def test_broken_csv(case, tmp_path):
-    text, fragments = BROKEN_CSV[case]
-    path = write(tmp_path, "broken.csv", text)
+def assert_refused(path, fragments):
+    """Loading ``path`` raises an InputError naming the file and every fragment."""
     with pytest.raises(InputError) as info:
         load_cycle(path)
     message = str(info.value)
     assert str(path) in message
     for fragment in fragments:
         assert fragment in message, (fragment, message)
+
+
+@pytest.mark.parametrize("case", sorted(BROKEN_CSV))
+def test_broken_csv(case, tmp_path):
+    text, fragments = BROKEN_CSV[case]
+    assert_refused(write(tmp_path, "broken.csv", text), fragments)
 
 
 def test_good_csv_loads(tmp_path):
@@ -391,13 +395,7 @@ BROKEN_YAML = {
 @pytest.mark.parametrize("case", sorted(BROKEN_YAML))
 def test_broken_composition(case, tmp_path):
     text, fragments = BROKEN_YAML[case]
-    path = write(tmp_path, "broken.yaml", text)
-    with pytest.raises(InputError) as info:
-        load_cycle(path)
-    message = str(info.value)
-    assert str(path) in message
-    for fragment in fragments:
-        assert fragment in message, (fragment, message)
+    assert_refused(write(tmp_path, "broken.yaml", text), fragments)
 
 
 def test_reference_loop(tmp_path):
