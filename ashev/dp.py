@@ -282,12 +282,21 @@ class Problem:
                 if points.size == 0:
                     continue
                 points = np.unique(points)
-                values, _ = self._evaluate(step, nd, gi, points, J_next, bounds_next)
-                feasible = np.flatnonzero(values < LIMIT)
-                if feasible.size:
-                    j = feasible[0] if low else feasible[-1]
-                    bounds[0 if low else 2, gi] = points[j]
-                    bounds[1 if low else 3, gi] = values[j]
+                if not low:
+                    points = points[::-1]
+                # The outermost feasible candidate: usually the outermost one, so candidates are
+                # evaluated outside-in in growing batches rather than all at once.
+                done, batch = 0, 1
+                while done < points.size:
+                    chunk = points[done:done + batch]
+                    values, _ = self._evaluate(step, nd, gi, chunk, J_next, bounds_next)
+                    feasible = np.flatnonzero(values < LIMIT)
+                    if feasible.size:
+                        j = feasible[0]
+                        bounds[0 if low else 2, gi] = chunk[j]
+                        bounds[1 if low else 3, gi] = values[j]
+                        break
+                    done, batch = done + batch, batch * 4
         return bounds
 
     # -- solution ---------------------------------------------------------------------------
@@ -311,17 +320,15 @@ class Problem:
             nd = self.next_discrete(step)
             lbx, lbJ, ubx, ubJ = bounds[t + 1]
             m = step.combos.size
+            cost, kept_nd = step.cost, nd
+            if self.disc is None and m > 1 and dp_kernel.non_increasing(J[t + 1, 0], lbx[0], ubx[0], lbJ[0], ubJ[0],
+                                                              self.x0, self.h):
+                keep = self._undominated(nxt, cost, lbx[0], ubx[0])
+                if not keep.all():
+                    nxt, cost, kept_nd = nxt[keep], cost[keep], nd[:, keep]
+            m = cost.size
             shift, first, last = np.empty(m), np.empty(m, dtype=np.int64), np.empty(m, dtype=np.int64)
             dp_kernel.classify_shifts(nxt, self.grid, shift, first, last)
-            cost = step.cost
-            if G == 1 and m > 1 and dp_kernel.non_increasing(J[t + 1, 0], lbx[0], ubx[0], lbJ[0], ubJ[0],
-                                                              self.x0, self.h):
-                keep = np.empty(m, dtype=np.bool_)
-                dp_kernel.prune_dominated(cost, shift, first, last, self.x0, self.h, lbx[0], ubx[0], keep)
-                if not keep.all():
-                    nxt, cost = nxt[keep], cost[keep]
-                    shift, first, last = shift[keep], first[keep], last[keep]
-            kept_nd = nd if cost.size == m else nd[:, keep]
             dp_kernel.backward_step(J[t + 1], lbx, lbJ, ubx, ubJ, self.x0, self.h, nxt, cost, kept_nd, J[t],
                                     shift, first, last, chunks)
             bounds[t] = self.boundaries(step, nd, J[t], J[t + 1], bounds[t + 1])
@@ -331,6 +338,16 @@ class Problem:
         solution.backward_s = backward_s
         solution.forward_s = time.perf_counter() - start
         return solution
+
+    def _undominated(self, nxt: np.ndarray, cost: np.ndarray, lo: float, hi: float) -> np.ndarray:
+        """Controls not dominated at any grid point (see :func:`dp_kernel.prune_dominated`)."""
+        keys = np.empty(cost.size)
+        dp_kernel.order_keys(nxt, self.grid, keys)
+        order = np.argsort(-keys, kind="stable")
+        keep = np.empty(cost.size, dtype=np.bool_)
+        n = self.grid.size
+        dp_kernel.prune_dominated(nxt, cost, order, lo, hi, keep, np.empty(n), np.empty(n))
+        return keep
 
     def initial_point(self, J0, bounds0) -> tuple[float, int, float]:
         x = float(self.cont.initial) if self.cont is not None else 0.0

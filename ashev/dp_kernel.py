@@ -126,43 +126,54 @@ def non_increasing(J, lo, hi, lo_J, hi_J, x0, h):
 
 
 @njit(cache=True)
-def prune_dominated(cost, shift, first, last, x0, h, lo, hi, keep):
-    """Drop controls that another control beats at every state (exact, given a cost-to-go that
-    never rises with the state, which the caller has checked).
-
-    Control ``a`` dominates ``b`` when both move every state by a constant (``shift``,
-    feasible on grid points ``first..last``), ``a`` costs no more, moves the state at least as
-    high, is feasible wherever ``b`` reaches the feasible range, and stays below ``hi`` there.
-    Then ``cost_a + J(x + shift_a) <= cost_b + J(x + shift_b)`` at every such state.
-    """
-    M = cost.shape[0]
-    order = np.argsort(cost, kind="mergesort")
-    kept = np.empty(M, dtype=np.int64)
-    n_kept = 0
-    for r in range(M):
-        b = order[r]
-        keep[b] = True
-        if first[b] < 0:
-            continue
-        # Grid points from which b lands inside [lo, hi]: b is useful only there.
-        i_lo = first[b]
-        i_hi = last[b]
-        while i_lo <= i_hi and x0 + i_lo * h + shift[b] < lo - 1e-12:
-            i_lo += 1
-        while i_hi >= i_lo and x0 + i_hi * h + shift[b] > hi + 1e-12:
-            i_hi -= 1
-        if i_lo > i_hi:
-            keep[b] = False  # lands outside the feasible range everywhere
-            continue
-        for q in range(n_kept):
-            a = kept[q]
-            if (shift[a] >= shift[b] and first[a] <= i_lo and last[a] >= i_hi
-                    and x0 + i_hi * h + shift[a] <= hi - 1e-12 and cost[a] <= cost[b]):
-                keep[b] = False
+def order_keys(next_state, grid, keys):
+    """A key per control that orders controls by how far they move the state: the change of
+    state at the grid point nearest the middle where the control is feasible (-inf if it is
+    feasible nowhere). It only orders :func:`prune_dominated`'s scan; a poor order costs
+    pruning, never exactness."""
+    M, n = next_state.shape
+    mid = n // 2
+    for k in range(M):
+        row = next_state[k]
+        keys[k] = -np.inf
+        for d in range(n):
+            i = mid + (d + 1) // 2 if d % 2 else mid - d // 2
+            if 0 <= i < n and row[i] == row[i]:
+                keys[k] = row[i] - grid[i]
                 break
-        if keep[b]:
-            kept[n_kept] = b
-            n_kept += 1
+
+
+@njit(cache=True)
+def prune_dominated(next_state, cost, order, lo, hi, keep, best, best_state):
+    """Mark the controls that are not dominated at some grid point (exact, given a cost-to-go
+    that never rises with the state over its feasible range ``[lo, hi]``, which the caller has
+    checked).
+
+    At a grid point, control ``b`` is dominated when another control ``a`` feasible there costs
+    no more and lands no lower (``cost_a + J(x_a) <= cost_b + J(x_b)``). Controls are scanned
+    in ``order`` (highest landing state first); at every grid point the cheapest control so far
+    is the witness. A control is kept if at some grid point it is cheaper than the witness or
+    lands higher than it, so an order slip keeps a control rather than dropping a needed one.
+    ``best``/``best_state`` are scratch arrays of the grid's length.
+    """
+    M, n = next_state.shape
+    for i in range(n):
+        best[i] = np.inf
+        best_state[i] = -np.inf
+    for r in range(M):
+        k = order[r]
+        row = next_state[k]
+        c = cost[k]
+        useful = False
+        low, high = lo - 1e-12, hi + 1e-12
+        for i in range(n):  # branch-free, so that the loop vectorises
+            x = row[i]
+            inside = (x >= low) & (x <= high)  # False for NaN (infeasible)
+            cheaper = inside & (c < best[i])
+            useful |= cheaper | (inside & (x > best_state[i]))
+            best[i] = c if cheaper else best[i]
+            best_state[i] = x if cheaper else best_state[i]
+        keep[k] = useful
 
 
 @njit(cache=True, parallel=True)

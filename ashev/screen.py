@@ -37,6 +37,7 @@ class StageSpec(BaseModel):
     tolerance: float = Field(0.1, gt=0)
     max_iterations: int = Field(100, ge=1)
     initial_step: float = Field(0.5, gt=0)
+    complete_poll: bool = False
     grid: dict[str, int] = {}
     controls: dict[str, Any] = {}
     terminal_tolerance: float | None = None
@@ -251,7 +252,8 @@ def screen(plan: Plan, store, *, workers: int = 1, scheduler=None, progress: boo
                 lo, hi = stage.bounds
                 start = [min(max(s, lo), hi) for s in start]
                 spec = SizingSpec.uniform(variables, lo, hi, start=start, tolerance=stage.tolerance,
-                                          max_iterations=stage.max_iterations, initial_step=stage.initial_step) \
+                                          max_iterations=stage.max_iterations, initial_step=stage.initial_step,
+                                          complete_poll=stage.complete_poll) \
                     if variables else None
                 searches[genome] = PatternSearch(spec) if spec else None
                 counts[genome] = 0

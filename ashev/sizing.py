@@ -1,15 +1,18 @@
 """Component sizing by generalised pattern search (thesis section 6.4, Table 7.1).
 
 The search is a coordinate pattern search (the 2n positive basis of MATLAB's
-``patternsearch``): from the incumbent, poll ``x ± step * e_i`` inside the bounds; move to the
-best poll point if it improves the score (and keep the step), else halve the step; stop when
-the step falls below the tolerance or after the maximum number of iterations. With the thesis's
-start 1, step 0.5 and tolerance 0.1 the factors land on multiples of 1/8, as in Table 7.2.
+``patternsearch``, which the thesis used): from the incumbent, poll ``x + step * e_1 … e_n``
+then ``x - step * e_1 … e_n`` inside the bounds. Polling is opportunistic, MATLAB's default:
+the first poll point that improves the score becomes the incumbent and the step is kept; a poll
+with no improvement halves the step. ``complete_poll`` evaluates the whole poll and moves to its
+best point instead. The search stops when the step falls below the tolerance or after the
+maximum number of iterations. With the thesis's start 1, step 0.5 and tolerance 0.1 the factors
+land on multiples of 1/8, as in Table 7.2.
 
-It is written as ask/tell so that a whole poll is evaluated in parallel and every evaluation
-can be stored as it finishes (:mod:`ashev.screen`); ready-made optimisers (pymoo's pattern
-search) do not hand their polls out that way. Evaluations are cached by point, so a revisited
-point costs nothing.
+It is written as ask/tell so that many searches share one pool of workers and every
+evaluation is stored as it finishes (:mod:`ashev.screen`); ready-made optimisers (pymoo's
+pattern search) do not hand their points out that way. Evaluations are cached by point, so a
+revisited point costs nothing.
 """
 
 from __future__ import annotations
@@ -33,6 +36,7 @@ class SizingSpec:
     tolerance: float = 0.1
     max_iterations: int = 100
     initial_step: float = 0.5
+    complete_poll: bool = False
 
     def __post_init__(self) -> None:
         n = len(self.variables)
@@ -74,12 +78,14 @@ class PatternSearch:
             return []
         if self.incumbent is None:
             return [self.start] if self.start not in self.values else []
-        return [p for p in self.poll() if p not in self.values]
+        missing = [p for p in self.poll() if p not in self.values]
+        return missing if self.spec.complete_poll else missing[:1]
 
     def poll(self) -> list[Point]:
+        """The poll set in MATLAB's order: +e_1 … +e_n, then -e_1 … -e_n."""
         points = []
-        for i in range(len(self.spec.variables)):
-            for sign in (1.0, -1.0):
+        for sign in (1.0, -1.0):
+            for i in range(len(self.spec.variables)):
                 x = list(self.incumbent)
                 x[i] = x[i] + sign * self.step
                 if self.spec.lower[i] - 1e-12 <= x[i] <= self.spec.upper[i] + 1e-12:
@@ -100,10 +106,20 @@ class PatternSearch:
     def _advance(self) -> None:
         while not self.done:
             poll = self.poll()
-            if any(p not in self.values for p in poll):
-                return
+            if self.spec.complete_poll:
+                if any(p not in self.values for p in poll):
+                    return
+                best = min(poll, key=lambda p: (self.values[p], p), default=None)
+            else:
+                # The first improving point in poll order; wait for the first one not yet scored.
+                best = None
+                for p in poll:
+                    if p not in self.values:
+                        return
+                    if self.values[p] < self.values[self.incumbent]:
+                        best = p
+                        break
             self.iterations += 1
-            best = min(poll, key=lambda p: (self.values[p], p), default=None)
             if best is not None and self.values[best] < self.values[self.incumbent]:
                 self.incumbent = best
             else:

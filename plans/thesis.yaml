@@ -3,7 +3,9 @@ description: >-
   The thesis's screening (section 7.1, Table 7.1): every genome of the thesis's space; sized on
   the hardest US06 acceleration (ICE, EM, GEN), then on the PNGV goals (all five factors), the
   best 20 then on PNGV + HWFET with wider bounds, with the Prius-like powersplit and the series
-  always included. Stages 1 and 2 use coarser DP grids than stage 3 (stated per stage).
+  always included. Stages 1-3 use coarser DP grids than stage 4 (stated per stage). Polling is
+  opportunistic, as in MATLAB's patternsearch; stage 4 starts from the stage-2 sizes with a
+  step of 0.25 rather than 0.5, since it refines them.
 space: thesis
 references:
   prius: powersplit
@@ -36,6 +38,7 @@ stages:
     cycle: pngv_hwfet
     vars: [ice, em, gen, gb, bat]
     bounds: [0.25, 2.0]
+    initial_step: 0.25
     grid: {bat.soc: 1001}
     # >= 500 control combinations for every class: 41 x 5 gears x 3 brake fractions = 615 for a
     # parallel hybrid, 41 x 13 x 3 = 1599 where the engine speed is free.

@@ -67,40 +67,52 @@ def _soc_table(soc, voc, rd, rc, p_dis, p_chg, power, dt_s, eta_inv, eta_c, capa
     """``soc_change`` for every (power, state of charge) pair; the same arithmetic, compiled.
 
     ``voc``, ``rd``, ``rc``, ``p_dis`` and ``p_chg`` are the pack's values at each ``soc``
-    (see ``Battery._grid_properties``); ``fixed_voltage`` <= 0 selects the equivalent circuit.
+    (see ``Battery._properties``); ``fixed_voltage`` <= 0 selects the equivalent circuit.
+    This is the dynamic programme's largest table: the inner loops have no branch and no
+    division, so that they vectorise.
     """
     m, n = out.shape  # controls by row, as the dynamic programme walks them
     per_ah = dt_s / (3600.0 * capacity_ah)
+    voc2 = voc * voc
+    four_rd, four_rc = 4.0 * rd, 4.0 * rc
+    half_gd, half_gc = 0.5 / rd, 0.5 / rc
     for k in prange(m):
         p = power[k]
         q = p / eta_inv if p > 0 else p * eta_inv
-        nominal = 0.0
+        row = out[k]
         if fixed_voltage > 0:
             current = q / fixed_voltage
-            nominal = (eta_c if current < 0 else 1.0) * current * per_ah
-        for i in range(n):
-            if p > p_dis[i] or -p > p_chg[i]:
-                out[k, i] = np.nan
-            elif fixed_voltage > 0:
-                out[k, i] = soc[i] - nominal
-            else:
-                r = rc[i] if q < 0 else rd[i]
-                disc = voc[i] * voc[i] - 4.0 * r * q
-                if disc < 0:
-                    out[k, i] = np.nan
-                else:
-                    current = (voc[i] - math.sqrt(disc)) / (2.0 * r)
-                    out[k, i] = soc[i] - (eta_c if current < 0 else 1.0) * current * per_ah
+            change = (eta_c if current < 0 else 1.0) * current * per_ah
+            for i in range(n):
+                row[i] = soc[i] - change if (p <= p_dis[i]) & (-p <= p_chg[i]) else np.nan
+        elif q < 0:
+            factor = eta_c * per_ah
+            for i in range(n):
+                disc = voc2[i] - four_rc[i] * q
+                ok = (-p <= p_chg[i]) & (disc >= 0.0)
+                current = (voc[i] - math.sqrt(max(disc, 0.0))) * half_gc[i]
+                row[i] = soc[i] - factor * current if ok else np.nan
+        else:
+            for i in range(n):
+                disc = voc2[i] - four_rd[i] * q
+                ok = (p <= p_dis[i]) & (disc >= 0.0)
+                current = (voc[i] - math.sqrt(max(disc, 0.0))) * half_gd[i]
+                row[i] = soc[i] - per_ah * current if ok else np.nan
 
 
 @njit(cache=True)
 def _pack_properties(soc, table_soc, ocv, r_dis, r_chg, v_min, v_max, eta_inv, out):
     """OCV, resistances and bus-side power limits (with 1e-9 W slack) at each ``soc``:
     rows of ``out`` are voc, r_dis, r_chg, p_dis, p_chg."""
+    last = table_soc.shape[0] - 1
     for i in range(soc.shape[0]):
-        voc = np.interp(soc[i], table_soc, ocv)
-        rd = np.interp(soc[i], table_soc, r_dis)
-        rc = np.interp(soc[i], table_soc, r_chg)
+        # Linear interpolation in the three tables at once (one search; ends held, as np.interp).
+        x = min(max(soc[i], table_soc[0]), table_soc[last])
+        j = min(max(np.searchsorted(table_soc, x, side="right") - 1, 0), last - 1)
+        w = (x - table_soc[j]) / (table_soc[j + 1] - table_soc[j])
+        voc = ocv[j] + w * (ocv[j + 1] - ocv[j])
+        rd = r_dis[j] + w * (r_dis[j + 1] - r_dis[j])
+        rc = r_chg[j] + w * (r_chg[j + 1] - r_chg[j])
         limit = v_min * max(voc - v_min, 0.0) / rd
         matched = voc * voc / (4.0 * rd)
         out[0, i] = voc
