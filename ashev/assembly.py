@@ -176,6 +176,33 @@ def solve_system(system: SystemEquations) -> ModeSolution:
     return result
 
 
+_INTERCONNECTION_CACHE: dict[tuple, tuple] = {}
+
+
+def _interconnection_key(topology: Topology) -> tuple:
+    """What the interconnection depends on: the nodes, and each instance's kind and ports."""
+    nodes = tuple(
+        (domain, tuple((n.name, tuple((r.instance, r.port) for r in n.ports), n.across_value, n.load_w)
+                       for n in nodes))
+        for domain, nodes in sorted(topology.nodes.items())
+    )
+    instances = tuple((name, type(c).__module__, type(c).__qualname__, tuple(p.name for p in c.ports))
+                      for name, c in topology.instances.items())
+    return nodes, instances
+
+
+def cached_interconnection(topology: Topology):
+    """:func:`interconnection`, computed once per structure: a screen re-sizes the same topology
+    hundreds of times, and the symbolic graph work does not depend on the sizes."""
+    key = _interconnection_key(topology)
+    cached = _INTERCONNECTION_CACHE.get(key)
+    if cached is None:
+        if len(_INTERCONNECTION_CACHE) > 1024:
+            _INTERCONNECTION_CACHE.clear()
+        cached = _INTERCONNECTION_CACHE[key] = interconnection(topology)
+    return cached
+
+
 def assemble(topology: Topology) -> Model:
     """Generate, solve and vectorise the system equations of a topology.
 
@@ -189,7 +216,7 @@ def assemble(topology: Topology) -> Model:
     >>> model.status, len(model.drivers)
     ('ok', 5)
     """
-    graphs, base, node_values, node_variables = interconnection(topology)
+    graphs, base, node_values, node_variables = cached_interconnection(topology)
     moded = [c for c in topology.instances.values() if c.modes]
     parameter_values = dict(node_values)
     for component in topology.instances.values():

@@ -301,7 +301,7 @@ def screen_command(plan, db, workers, scheduler) -> None:
     loaded = load_plan(plan)
     store = Store(db)
     try:
-        result = screen(loaded, store, workers=workers, scheduler=scheduler)
+        result = screen(loaded, store, workers=workers, scheduler=scheduler, progress=sys.stderr.isatty())
     finally:
         store.close()
     for stage, counts in result.stages.items():

@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
+from tqdm import tqdm
 
 from .errors import InputError
 from .sizing import PatternSearch, SizingSpec
@@ -164,6 +165,7 @@ class LocalExecutor:
     def __init__(self, workers: int):
         import multiprocessing
 
+        self.capacity = workers
         self.pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
                                         initializer=_init_worker)
 
@@ -186,6 +188,8 @@ class DaskExecutor:
 
         self.client = address if hasattr(address, "submit") else Client(address)
         self.owned = not hasattr(address, "submit")
+        workers = self.client.scheduler_info().get("workers", {})
+        self.capacity = max(1, sum(w.get("nthreads", 1) for w in workers.values()))
 
     def submit(self, task):
         return self.client.submit(evaluate_point, task, pure=False)
@@ -266,12 +270,18 @@ def screen(plan: Plan, store, *, workers: int = 1, scheduler=None, progress: boo
                 sized = dict(zip(search.spec.variables, point)) if search else {}
                 return {**starts.get(genome, {}), **sized}
 
-            def pump(genome):
-                """Submit what the genome's search needs; answer from the store what it has."""
+            def pump(genome, ahead=False):
+                """Submit what the genome's search needs; answer from the store what it has.
+
+                ``ahead``: also the points its poll would ask next, as many as there are idle
+                workers (speculation: the search still takes the first improvement in order)."""
                 search = searches[genome]
                 while True:
                     if search:
-                        points = [p for p in search.ask() if (genome, p) not in waiting]
+                        wanted = search.upcoming() if ahead else search.ask()
+                        points = [p for p in wanted if (genome, p) not in waiting]
+                        if ahead:
+                            points = points[:max(0, executor.capacity - len(pending))]
                     else:
                         points = [()] if () not in outcomes.get(genome, {}) and (genome, ()) not in waiting else []
                     answered = {}
@@ -295,12 +305,29 @@ def screen(plan: Plan, store, *, workers: int = 1, scheduler=None, progress: boo
             def record(genome, values):
                 counts[genome] += len(values)
                 outcomes.setdefault(genome, {}).update(values)
-                if searches[genome]:
-                    searches[genome].tell({p: v["score"] for p, v in values.items()})
+                search = searches[genome]
+                if search:
+                    search.tell({p: v["score"] for p, v in values.items()})
+                if genome not in finished and (search.done if search else () in outcomes[genome]):
+                    finished.add(genome)
+                    bar.update(1)
+
+            def fill():
+                """Keep every worker busy: when fewer tasks wait than there are workers, score
+                ahead the next points of the searches still running."""
+                for genome in survivors:
+                    if len(pending) >= executor.capacity:
+                        return
+                    if searches[genome] and not searches[genome].done:
+                        pump(genome, ahead=True)
 
             outcomes: dict[str, dict[tuple, dict]] = {}
+            finished: set[str] = set()
+            bar = tqdm(total=len(survivors), desc=f"stage {stage.name}", unit="topology", disable=not progress,
+                       leave=True)
             for genome in survivors:
                 pump(genome)
+            fill()
             while pending:
                 for future in executor.wait(list(pending)):
                     genome, point, key = pending.pop(future)
@@ -310,6 +337,9 @@ def screen(plan: Plan, store, *, workers: int = 1, scheduler=None, progress: boo
                     result.evaluated += 1
                     record(genome, {point: value})
                     pump(genome)
+                bar.set_postfix(evaluated=result.evaluated, reused=result.reused, refresh=False)
+                fill()
+            bar.close()
             rows = []
             for genome in survivors:
                 search = searches[genome]

@@ -81,6 +81,14 @@ class PatternSearch:
         missing = [p for p in self.poll() if p not in self.values]
         return missing if self.spec.complete_poll else missing[:1]
 
+    def upcoming(self) -> list[Point]:
+        """Every point of the current poll not yet scored, in poll order: what an opportunistic
+        poll asks for one by one. Scoring them ahead (on otherwise idle workers) changes
+        nothing but the wait: the search still takes the first improvement in order."""
+        if self.done or self.incumbent is None:
+            return self.ask()
+        return [p for p in self.poll() if p not in self.values]
+
     def poll(self) -> list[Point]:
         """The poll set in MATLAB's order: +e_1 … +e_n, then -e_1 … -e_n."""
         points = []

@@ -40,7 +40,9 @@ stages:
     bounds: [0.25, 2.0]
     initial_step: 0.25
     grid: {bat.soc: 1001}
-    # >= 500 control combinations for every class: 41 x 5 gears x 3 brake fractions = 615 for a
-    # parallel hybrid, 41 x 13 x 3 = 1599 where the engine speed is free.
-    controls: {ice.shaft.torque: 41, ice.shaft.speed: 13}
+    # >= 500 control combinations for every class, counted as the thesis counts them (section
+    # 6.2: engine torque x brake x engine speed): 34 x 5 gears x 3 brake fractions = 510 for a
+    # parallel hybrid, 34 x 7 x 3 = 714 where the engine speed is free, 34 x 7 x 5 x 3 = 3570
+    # with a gearbox as well.
+    controls: {ice.shaft.torque: 34, ice.shaft.speed: 7}
     keep: all

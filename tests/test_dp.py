@@ -175,3 +175,73 @@ def test_unreachable_target_falls_back_to_a_free_end():
     solution = solve(table, DPOptions(grid={"s.x": 11}, tolerance=1e-9, terminal_weight={"s.x": 1e3}))
     assert solution.status == "off_target"
     assert solution.states["s.x"][-1] == pytest.approx(0.7)  # as close as two steps get
+
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_dominance_pruning_keeps_the_best_control_of_every_grid_point(seed):
+    # Random next states (with infeasible entries and landings outside the feasible range),
+    # random costs and a random non-increasing cost-to-go: the kept controls must reach the
+    # same minimum as all controls at every grid point.
+    from ashev import dp_kernel
+
+    rng = np.random.default_rng(seed)
+    n, m = 60, 300
+    grid = np.linspace(0.0, 1.0, n)
+    lo, hi = 0.1, 0.93
+    J = np.cumsum(rng.uniform(0.0, 1.0, n))[::-1].copy()  # non-increasing
+    shift = rng.uniform(-0.2, 0.2, m)
+    nxt = grid[None, :] + shift[:, None] * (1.0 + rng.uniform(0.0, 0.6, m)[:, None] * grid[None, :])
+    nxt[rng.random((m, n)) < 0.15] = np.nan
+    cost = rng.uniform(0.0, 3.0, m)
+    keys = np.empty(m)
+    dp_kernel.order_keys(nxt, grid, keys)
+    keep = np.empty(m, dtype=np.bool_)
+    dp_kernel.prune_dominated(nxt, cost, np.argsort(-keys, kind="stable"), lo, hi, keep, np.empty(n), np.empty(n))
+
+    with np.errstate(invalid="ignore"):
+        inside = (nxt >= lo) & (nxt <= hi)
+    value = np.where(inside, cost[:, None] + np.interp(np.nan_to_num(nxt), grid, J), np.inf)
+    assert keep.sum() < m / 2
+    np.testing.assert_array_equal(value[keep].min(axis=0), value.min(axis=0))
+
+
+class Tank:
+    """A state whose change depends on the state itself (no constant shift), as a battery's does."""
+
+    name = "s"
+
+    def dotted(self, local):
+        return f"s.{local}"
+
+    def transition(self, x, dt, u):
+        x = np.asarray(x, dtype=float)
+        nxt = x + np.asarray(u) * 0.05 * (1.0 + 0.5 * x)
+        return np.where(np.asarray(u) * (1.0 + x) > 4.0, np.nan, nxt)  # a state-dependent limit
+
+    def states(self):
+        return [State("x", "-", 0.0, 1.0, 0.5, None, ("u",), self.transition)]
+
+
+def test_dominance_pruning_changes_no_result(monkeypatch):
+    # Raising the state costs more, so the cost-to-go falls with the state and pruning applies.
+    rng = np.random.default_rng(23)
+    u = np.linspace(-3.0, 3.0, 61)
+    costs = np.maximum(u, 0.0)[None, :] * rng.uniform(0.5, 1.5, (30, 1)) + rng.uniform(0.0, 0.3, (30, u.size))
+    table, _ = make_table([Tank()], rng, 30, {("s.x", "s.u"): list(u)}, costs=costs, infeasible=0.1)
+    kept = []
+    undominated = Problem._undominated
+
+    def recording(self, nxt, cost, lo, hi):
+        keep = undominated(self, nxt, cost, lo, hi)
+        kept.append((int(keep.sum()), keep.size))
+        return keep
+
+    monkeypatch.setattr(Problem, "_undominated", recording)
+    pruned = Problem(table, DPOptions(grid={"s.x": 201})).solve()
+    assert kept and sum(k for k, _ in kept) < 0.75 * sum(m for _, m in kept)  # it did prune
+    monkeypatch.setattr(Problem, "_undominated", lambda self, nxt, cost, lo, hi: np.ones(cost.size, dtype=bool))
+    full = Problem(table, DPOptions(grid={"s.x": 201})).solve()
+    assert pruned.cost_to_go == pytest.approx(full.cost_to_go, rel=1e-12)
+    assert pruned.cost == pytest.approx(full.cost, rel=1e-12)
+    np.testing.assert_array_equal(pruned.combos, full.combos)

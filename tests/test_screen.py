@@ -35,6 +35,27 @@ def test_pattern_search_finds_a_bowl_minimum_on_the_mesh():
     assert result.evaluations == len(calls) == len(set(calls))  # a revisited point costs nothing
 
 
+def test_opportunistic_polling_takes_the_first_improvement_in_matlab_order():
+    search = PatternSearch(SizingSpec.uniform(["a", "b"], 0.5, 2.0))
+    search.tell({search.ask()[0]: 10.0})
+    assert search.ask() == [(1.5, 1.0)]  # +e_1 first, one point at a time
+    search.tell({(1.5, 1.0): 11.0})
+    assert search.ask() == [(1.0, 1.5)]  # then +e_2, then -e_1, -e_2
+    search.tell({(1.0, 1.5): 9.0})  # improves: becomes the incumbent, -e_1 is never asked
+    assert search.incumbent == (1.0, 1.5) and search.step == 0.5
+    assert (0.5, 1.0) not in search.values
+
+
+def test_opportunistic_polling_needs_fewer_evaluations_than_complete_polling():
+    def bowl(scales):
+        return (scales["a"] - 1.625) ** 2 + (scales["b"] - 0.75) ** 2 + (scales["c"] - 1.25) ** 2
+
+    runs = {complete: size(bowl, SizingSpec.uniform(["a", "b", "c"], 0.5, 2.0, complete_poll=complete))
+            for complete in (False, True)}
+    assert runs[False].optimum == runs[True].optimum == {"a": 1.625, "b": 0.75, "c": 1.25}
+    assert runs[False].evaluations < runs[True].evaluations
+
+
 def test_pattern_search_respects_bounds_and_iteration_limit():
     search = PatternSearch(SizingSpec.uniform(["x"], 0.5, 2.0, max_iterations=2))
     search.tell({search.ask()[0]: 5.0})
@@ -144,3 +165,24 @@ def test_dask_gives_the_same_results_as_the_local_pool(tmp_path):
     assert strip(local.stage_rows()) == strip(remote.stage_rows())
     local.close()
     remote.close()
+
+
+def test_thesis_plan_final_stage_meets_the_grid_floor():
+    # Stage 4 at >= 1001 SOC points and >= 500 control combinations for every reference class,
+    # combinations counted as the thesis counts them (every control's grid, brake included).
+    import ashev
+    from ashev.assembly import assemble
+    from ashev.genome import topology_dict
+    from ashev.cycles import load_cycle
+    from ashev.table import build_table, grid_settings
+
+    plan = load_plan("thesis")
+    final = plan.spec.stages[-1]
+    assert final.grid["bat.soc"] >= 1001
+    parallel = "101000010010000001000000000000000000101"
+    for genome in [*plan.references.values(), parallel]:
+        spec = topology_dict(plan.space, genome)
+        spec["controls"] = final.controls
+        model = assemble(ashev.topology_from_dict(spec))
+        table = build_table(model, load_cycle("hwfet_start"), grid_settings(final.controls, model, skip_unknown=True))
+        assert table.n_combinations >= 500, genome
