@@ -311,10 +311,12 @@ def screen_command(plan, db, workers, scheduler) -> None:
 
 @cli.command("results")
 @click.argument("db", type=click.Path(exists=True, dir_okay=False))
-@click.option("--plot", "plot_dir", default=None, type=click.Path(), help="Write the ranked-fuel plot here.")
+@click.option("--plot", "plot_dir", default=None, type=click.Path(),
+              help="Write the ranked-fuel plots and the best topology's DP plots here.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON.")
 def results_command(db, plot_dir, as_json) -> None:
-    """Tables of a screening store like thesis Tables 7.2/7.3, and the ranked-fuel plot."""
+    """Tables of a screening store like thesis Tables 7.2/7.3, the ranked-fuel plots (Fig. 7.3)
+    and the best topology's DP plots."""
     from .report import results_report
 
     report = results_report(db, plot_dir)

@@ -129,11 +129,9 @@ def _init_worker() -> None:
     os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 
-def evaluate_point(task: dict[str, Any]) -> dict[str, Any]:
-    """Size one topology at one point and score it: the unit of work of a screen."""
-    start = time.perf_counter()
+def task_topology(task: dict[str, Any]):
+    """The topology of one evaluation: the genome's, at the task's scale factors and grids."""
     import ashev
-    from .run import run
 
     spec = {k: v for k, v in task["topology"].items()}
     instances = {name: dict(entry) for name, entry in spec["instances"].items()}
@@ -146,8 +144,20 @@ def evaluate_point(task: dict[str, Any]) -> dict[str, Any]:
     # A stage's grid settings apply to the controls each topology has (a parallel hybrid has no
     # free engine speed).
     spec["controls"] = task.get("controls", {})
-    topology = ashev.topology_from_dict(spec, source=task.get("label"))
-    result = run(topology, task["cycle"], grid=task.get("grid") or None, skip_unknown_controls=True)
+    return ashev.topology_from_dict(spec, source=task.get("label"))
+
+
+def stage_task(topology: dict, scales: dict, stage: StageSpec, label: str) -> dict[str, Any]:
+    return {"topology": topology, "scales": scales, "cycle": stage.cycle, "grid": stage.grid,
+            "controls": stage.controls, "terminal_tolerance": stage.terminal_tolerance, "label": label}
+
+
+def evaluate_point(task: dict[str, Any]) -> dict[str, Any]:
+    """Size one topology at one point and score it: the unit of work of a screen."""
+    from .run import run
+
+    start = time.perf_counter()
+    result = run(task_topology(task), task["cycle"], grid=task.get("grid") or None, skip_unknown_controls=True)
     return {
         "status": result.status,
         "score": float(result.score),
@@ -238,6 +248,7 @@ def screen(plan: Plan, store, *, workers: int = 1, scheduler=None, progress: boo
         "catalogue": files_digest(p for d in registry.catalogue_dirs for p in Path(d).glob("*.yaml")),
         "versions": versions(),
     }
+    store.put_plan(plan.name, {"space": plan.spec.space, "stages": [s.model_dump() for s in plan.spec.stages]})
     executor = DaskExecutor(scheduler) if scheduler is not None else LocalExecutor(workers)
     result = ScreenResult()
     survivors = list(plan.genomes)
@@ -293,9 +304,7 @@ def screen(plan: Plan, store, *, workers: int = 1, scheduler=None, progress: boo
                             result.reused += 1
                             answered[point] = stored
                             continue
-                        task = {"topology": topologies[genome], "scales": scales, "cycle": stage.cycle,
-                                "grid": stage.grid, "controls": stage.controls,
-                                "terminal_tolerance": stage.terminal_tolerance, "label": f"{plan.name}:{stage.name}:{genome}"}
+                        task = stage_task(topologies[genome], scales, stage, f"{plan.name}:{stage.name}:{genome}")
                         pending[executor.submit(task)] = (genome, point, key)
                         waiting.add((genome, point))
                     if not answered:

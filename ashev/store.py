@@ -27,6 +27,7 @@ CREATE TABLE IF NOT EXISTS stage_results (
     status TEXT, score REAL, scales TEXT, evaluations INTEGER, passed INTEGER, class TEXT, name TEXT,
     PRIMARY KEY (plan, stage, genome)
 );
+CREATE TABLE IF NOT EXISTS plans (name TEXT PRIMARY KEY, spec TEXT);
 """
 
 
@@ -78,6 +79,15 @@ class Store:
              row["evaluations"], int(row["passed"]), row.get("class"), row.get("name")),
         )
         self.connection.commit()
+
+    def put_plan(self, name: str, spec: dict) -> None:
+        """The plan a screen ran (its space and stages), so that results can re-run a point."""
+        self.connection.execute("INSERT OR REPLACE INTO plans VALUES (?, ?)", (name, json.dumps(spec, sort_keys=True)))
+        self.connection.commit()
+
+    def get_plan(self, name: str) -> dict | None:
+        row = self.connection.execute("SELECT spec FROM plans WHERE name = ?", (name,)).fetchone()
+        return json.loads(row[0]) if row else None
 
     def stage_rows(self, plan: str | None = None) -> list[dict[str, Any]]:
         query = "SELECT plan, stage, genome, status, score, scales, evaluations, passed, class, name FROM stage_results"

@@ -119,6 +119,10 @@ def test_screen_stores_every_evaluation_and_resumes(tmp_path):
     rows = {r["genome"]: r for r in store.stage_rows("test")}
     assert sum(r["passed"] for r in rows.values()) == 1
     store.close()
+    # The results tables, the ranked plot and the best topology's DP plots, re-run from the store.
+    assert main(["results", str(tmp_path / "store.db"), "--plot", str(tmp_path / "plots")]) == 0
+    assert (tmp_path / "plots" / "ranked_test_one.png").exists()
+    assert (tmp_path / "plots" / "best_test_one" / "trajectory.png").exists()
 
 
 def test_killed_screen_recomputes_nothing_it_stored(tmp_path):
