@@ -111,14 +111,40 @@ def table_command(topology: str, cycle_name: str, as_json: bool) -> None:
         click.echo(f"{key}: {value}")
 
 
-def _grid_option(values: tuple[str, ...]) -> dict[str, int]:
+def _grid_option(values: tuple[str, ...], option: str = "--grid") -> dict[str, int]:
     grid = {}
     for item in values:
         name, sep, points = item.partition("=")
         if not sep or not points.strip().isdigit():
-            raise InputError(f"expected STATE=N, e.g. bat.soc=2001, got {item!r}", field="--grid")
+            raise InputError(f"expected NAME=N, e.g. bat.soc=2001, got {item!r}", field=option)
         grid[name.strip()] = int(points)
     return grid
+
+
+@cli.command("search")
+@click.argument("space_ref")
+@click.option("--cycle", "cycle_name", required=True, help="Cycle name or file.")
+@click.option("--budget", required=True, type=click.IntRange(min=2), help="Distinct evaluations at most.")
+@click.option("--seed", default=0, show_default=True, type=int)
+@click.option("--grid", "grid", multiple=True, metavar="STATE=N", help="DP grid, e.g. bat.soc=201.")
+@click.option("--points", "points", multiple=True, metavar="CONTROL=N",
+              help="Control grid points, e.g. ice.shaft.torque=11 (where a topology has the control).")
+def search_command(space_ref, cycle_name, budget, seed, grid, points) -> None:
+    """Evolutionary search over a design space's genomes (for spaces too large to enumerate)."""
+    from .classify import classify, name
+    from .cycles import load_cycle
+    from .genome import load_space, parse_genome
+    from .search import evolve, genome_evaluator
+
+    space = load_space(space_ref)
+    load_cycle(cycle_name)  # a bad cycle fails before any work
+    controls = _grid_option(points, "--points")
+    evaluate = genome_evaluator(space, cycle_name, grid=_grid_option(grid), controls=controls)
+    result = evolve(space, evaluate, budget=budget, seed=seed)
+    partition = parse_genome(space, result.best_genome)
+    click.echo(f"best: {result.best_genome}  {classify(space, partition)}  {name(space, partition)}")
+    click.echo(f"score: {result.best_score:.3f}")
+    click.echo(f"evaluations: {result.evaluations} (generations {result.generations})")
 
 
 @cli.command("enumerate")
@@ -257,8 +283,12 @@ def _bounds_option(text: str | None, n: int) -> tuple[list[float], list[float]]:
 @click.option("--bounds", default=None, help="LOW:HIGH for all, or one pair per variable (default 0.5:2).")
 @click.option("--tolerance", default=0.1, show_default=True, type=float)
 @click.option("--max-iterations", default=100, show_default=True, type=int)
+@click.option("--initial-step", default=0.5, show_default=True, type=float)
+@click.option("--complete-poll", is_flag=True, help="Evaluate every poll point and take the best (default: the "
+              "first improvement, MATLAB's opportunistic polling).")
 @click.option("--grid", "grid", multiple=True, metavar="STATE=N", help="DP grid, e.g. bat.soc=401.")
-def size_command(topology, genome, space_ref, cycle_name, variables, bounds, tolerance, max_iterations, grid) -> None:
+def size_command(topology, genome, space_ref, cycle_name, variables, bounds, tolerance, max_iterations, initial_step,
+                 complete_poll, grid) -> None:
     """Size components by pattern search on the score of ashev run (Table 7.1)."""
     from .run import run
     from .sizing import SizingSpec, size
@@ -269,7 +299,8 @@ def size_command(topology, genome, space_ref, cycle_name, variables, bounds, tol
     if not present:
         raise InputError(f"none of {variables!r} is an instance of the topology", field="--vars")
     lower, upper = _bounds_option(bounds, len(present))
-    spec = SizingSpec(present, lower, upper, tolerance=tolerance, max_iterations=max_iterations)
+    spec = SizingSpec(present, lower, upper, tolerance=tolerance, max_iterations=max_iterations,
+                      initial_step=initial_step, complete_poll=complete_poll)
     grids = _grid_option(grid)
     template = base.spec.model_dump()
 

@@ -16,6 +16,8 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any, Iterable
 
+from .errors import InputError
+
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS evaluations (
     key TEXT PRIMARY KEY,
@@ -57,8 +59,12 @@ class Store:
     def __init__(self, path: str | Path):
         self.path = Path(path)
         self.connection = sqlite3.connect(self.path)
-        self.connection.executescript(SCHEMA)
-        self.connection.commit()
+        try:
+            self.connection.executescript(SCHEMA)
+            self.connection.commit()
+        except sqlite3.DatabaseError as exc:
+            self.connection.close()
+            raise InputError(f"not a results store (SQLite): {exc}", file=str(self.path)) from None
 
     def get(self, key: str) -> dict[str, Any] | None:
         row = self.connection.execute("SELECT result FROM evaluations WHERE key = ?", (key,)).fetchone()

@@ -1,5 +1,5 @@
 """Wall time of screening: the quick plan with 1 and 2 workers (the speed-up), and with
-``--full`` every stage of the thesis's plan (about an hour or more on 2 cores).
+``--full`` every stage of the thesis's plan (about 40 minutes on 2 cores).
 
 Each run starts from an empty store in a temporary folder, so nothing is reused.
 

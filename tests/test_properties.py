@@ -72,3 +72,44 @@ def test_brake_absorbs_a_fraction_of_the_braking_demand():
     traction = {"fd.shaft.torque": -120.0, "fd.shaft.speed": 40.0}
     assert np.allclose(model.control_value("brake.disc.torque", [0, 0.5, 1], braking), [0, -60, -120])
     assert np.allclose(model.control_value("brake.disc.torque", [0, 0.5, 1], traction), 0.0)
+
+
+def lossy(name: str, overrides: dict):
+    """A shipped topology with efficiencies below 1 on some of its transmissions."""
+    spec = ashev.load_topology(name).spec.model_dump()
+    for instance, values in overrides.items():
+        entry = spec["instances"][instance]
+        entry["overrides"] = {**(entry.get("overrides") or {}), **values}
+    return ashev.assemble(ashev.topology_from_dict(spec))
+
+
+@pytest.mark.parametrize("name, overrides", [
+    ("parallel", {"gb": {"efficiency": 0.95}}),
+    ("powersplit", {"psd": {"efficiency": 0.97}}),
+])
+def test_lossy_transmissions_never_deliver_more_than_they_receive(name, overrides):
+    model = lossy(name, overrides)
+    rng = np.random.default_rng(42)
+    n = 4000
+    exogenous = {e: rng.uniform(-600.0, 600.0, n) for e in model.exogenous}
+    drivers = dict(exogenous)
+    for control, spec in model.control_specs().items():
+        u = rng.integers(0, len(spec.choices), n) if spec.discrete else rng.uniform(0.0, 1.0, n)
+        drivers[control] = model.control_value(control, u, exogenous)
+    with np.errstate(all="ignore"):
+        out = model.evaluate(drivers)
+    powers = port_powers(model, out)
+    for instance in overrides:
+        component = model.topology.instances[instance]
+        assert component.modes, "an efficiency below 1 gives the transmission its flow modes"
+        flow = next(limit for limit in component.limits() if limit.name == "flow")
+        admitted = np.asarray(flow.margin(*(out[component.dotted(i)] for i in flow.inputs))) >= 0
+        delivered = sum(p for ps in powers.values() for owner, p in ps if owner is component)
+        scale = 1.0 + sum(np.abs(p) for ps in powers.values() for owner, p in ps if owner is component)
+        ok = admitted & np.isfinite(delivered)
+        mode = out[component.dotted("mode")]
+        assert (ok & (mode == 0)).sum() > 100 and (ok & (mode == 1)).sum() > 100  # both directions
+        assert np.all(delivered[ok] <= 1e-9 * scale[ok])  # output power <= input power
+        assert np.all(delivered[ok & (scale > 10.0)] < 0)  # and a loss whenever power flows
+        # The excluded points are those whose mode contradicts the actual flow.
+        assert (~admitted & np.isfinite(delivered)).any()

@@ -101,6 +101,14 @@ def test_bad_plans_fail_before_any_work(tmp_path, stages, field, capsys):
     assert not db.exists() or Store(db).count() == 0
 
 
+def test_a_file_that_is_not_a_store_is_refused(tmp_path, capsys):
+    path = tmp_path / "notes.db"
+    path.write_text("not a database\n" * 100)
+    assert main(["results", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert "notes.db" in err and "not a results store" in err and "Traceback" not in err
+
+
 def test_bad_genome_in_a_plan(tmp_path):
     path = write_plan(tmp_path, STAGES, genomes=["1111"])
     with pytest.raises(InputError, match="genomes"):
@@ -190,3 +198,16 @@ def test_thesis_plan_final_stage_meets_the_grid_floor():
         model = assemble(ashev.topology_from_dict(spec))
         table = build_table(model, load_cycle("hwfet_start"), grid_settings(final.controls, model, skip_unknown=True))
         assert table.n_combinations >= 500, genome
+
+
+def test_size_command_prints_optimum_score_and_evaluations(capsys):
+    argv = ["size", "powersplit", "--cycle", "hwfet_start", "--vars", "ice,em", "--tolerance", "0.25",
+            "--max-iterations", "3", "--grid", "bat.soc=51"]
+    assert main(argv) == 0
+    out = capsys.readouterr().out.splitlines()
+    optimum = dict(item.split("=") for item in out[0].removeprefix("optimum: ").split(", "))
+    assert set(optimum) == {"ice", "em"} and all(0.5 <= float(v) <= 2.0 for v in optimum.values())
+    assert out[1].startswith("score: ") and float(out[1].split()[1]) < 4000  # a passing size was found
+    assert int(out[2].split()[1]) >= 1 + 1  # the start and at least one poll point
+    assert main([*argv, "--complete-poll"]) == 0
+    assert capsys.readouterr().out.splitlines()[2].startswith("evaluations: ")

@@ -1,6 +1,13 @@
-"""Discrete gearbox, thesis eq. 3.12, lossless; the gear ratio is a control.
+"""Discrete gearbox, thesis eq. 3.12; the gear ratio is a control.
 
     tau_b = -tau_a / R        omega_b = R omega_a
+
+With ``efficiency`` below 1 (default 1: the thesis's lossless gearbox) the gearbox has two
+modes, one per direction of power flow: ``from_b`` (power enters at flange_b, so
+``tau_a = -efficiency R tau_b``) and ``from_a`` (``efficiency tau_a = -R tau_b``). The mode is a
+control; a limit admits only the mode that matches the operating point's actual flow, so the
+direction is decided where the model is evaluated, and no direction ever delivers more power
+than it receives.
 
 ``ratio`` is the component's own variable and a required discrete control whose choices are
 the ratio set times the scale factor (Table 3.1: ratios scale, mass does not).
@@ -12,13 +19,14 @@ from pydantic import Field, field_validator
 
 import numpy as np
 
-from ashev import Component, ComponentParameters, Control, Port, State, hookimpl
+from ashev import Component, ComponentParameters, Control, Limit, Port, State, hookimpl
 
 
 class GearboxParameters(ComponentParameters):
     ratios: tuple[float, ...]
     mass_kg: float = Field(ge=0)
     shift_limit: int | None = Field(None, ge=1, description="most gears changed per step; makes the gear a state")
+    efficiency: float = Field(1.0, gt=0, le=1, description="mesh efficiency; 1 is the thesis's lossless gearbox")
 
     @field_validator("ratios")
     @classmethod
@@ -38,12 +46,28 @@ class Gearbox(Component):
     )
     variables = ("ratio",)
 
+    @property
+    def modes(self):
+        return ("from_b", "from_a") if self.parameters.efficiency < 1 else ()
+
     def equations(self, mode=None):
         ratio = self.var("ratio")
-        return [
-            self.var("flange_b.torque") * ratio + self.var("flange_a.torque"),
-            self.var("flange_b.speed") - ratio * self.var("flange_a.speed"),
-        ]
+        tau_a, tau_b = self.var("flange_a.torque"), self.var("flange_b.torque")
+        eta = self.param("efficiency")
+        torque = {None: tau_b * ratio + tau_a, "from_b": eta * tau_b * ratio + tau_a, "from_a": tau_b * ratio + eta * tau_a}
+        return [torque[mode], self.var("flange_b.speed") - ratio * self.var("flange_a.speed")]
+
+    def limits(self):
+        if not self.modes:
+            return []
+
+        def direction(mode, tau_a, w_a, tau_b, w_b):
+            # The power the gearbox receives at the port the mode says it enters by (>= 0).
+            received = np.where(np.asarray(mode) == 0, -np.asarray(tau_b) * w_b, -np.asarray(tau_a) * w_a)
+            return received + 1e-9
+
+        inputs = ("mode", "flange_a.torque", "flange_a.speed", "flange_b.torque", "flange_b.speed")
+        return [Limit("flow", inputs, direction, "the mode matches the direction of power flow")]
 
     def gear_ratios(self) -> tuple[float, ...]:
         return tuple(r * self.scale for r in self.parameters.ratios)

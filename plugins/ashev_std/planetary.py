@@ -1,4 +1,4 @@
-"""Planetary gear set (powersplit device), thesis eq. 3.13, lossless.
+"""Planetary gear set (powersplit device), thesis eq. 3.13.
 
 With ``R = ring teeth / sun teeth`` (78/30 for the Prius; the thesis text's "sun/ring" is a
 slip, its eq. 4.27 needs ring/sun):
@@ -8,19 +8,29 @@ slip, its eq. 4.27 needs ring/sun):
     omega_carrier (1 + R) - omega_sun - R omega_ring = 0
 
 so the three port powers sum to zero. The ratio is structural (exact), not scaled (Table 3.1).
+
+With a mesh ``efficiency`` below 1 (default 1: the thesis's lossless set) the loss is that of
+the sun-ring meshing seen from the carrier (Willis): the side that drives in the carrier's
+frame loses the mesh efficiency to the other. Two modes, ``sun_drives`` (``tau_ring =
+efficiency R tau_sun``) and ``ring_drives`` (``efficiency tau_ring = R tau_sun``); the torque
+balance and the kinematics stay exact. The mode is a control and a limit admits only the one
+that matches the operating point's relative power flow, so the set never delivers more power
+than it receives.
 """
 
 from __future__ import annotations
 
+import numpy as np
 from pydantic import Field
 
-from ashev import Component, ComponentParameters, Port, hookimpl
+from ashev import Component, ComponentParameters, Limit, Port, hookimpl
 
 
 class PlanetaryParameters(ComponentParameters):
     ring_teeth: int = Field(gt=0)
     sun_teeth: int = Field(gt=0)
     mass_kg: float = Field(ge=0)
+    efficiency: float = Field(1.0, gt=0, le=1, description="sun-ring mesh efficiency in the carrier's frame; 1: lossless")
 
 
 class PlanetaryGearSet(Component):
@@ -37,11 +47,30 @@ class PlanetaryGearSet(Component):
         ratio = self.param("ring_teeth") / self.param("sun_teeth")
         ring, sun, carrier = (self.var(f"{p}.torque") for p in ("ring", "sun", "carrier"))
         w_ring, w_sun, w_carrier = (self.var(f"{p}.speed") for p in ("ring", "sun", "carrier"))
+        eta = self.param("efficiency")
+        mesh = {None: ring - ratio * sun, "sun_drives": ring - eta * ratio * sun, "ring_drives": eta * ring - ratio * sun}
         return [
-            ring - ratio * sun,
+            mesh[mode],
             carrier + sun + ring,
             w_carrier * (1 + ratio) - w_sun - ratio * w_ring,
         ]
+
+    @property
+    def modes(self):
+        return ("sun_drives", "ring_drives") if self.parameters.efficiency < 1 else ()
+
+    def limits(self):
+        if not self.modes:
+            return []
+
+        def direction(mode, t_sun, w_sun, t_ring, w_ring, w_carrier):
+            # Power the driving gear gives to the mesh in the carrier's frame (>= 0).
+            given_sun = -np.asarray(t_sun) * (np.asarray(w_sun) - w_carrier)
+            given_ring = -np.asarray(t_ring) * (np.asarray(w_ring) - w_carrier)
+            return np.where(np.asarray(mode) == 0, given_sun, given_ring) + 1e-9
+
+        inputs = ("mode", "sun.torque", "sun.speed", "ring.torque", "ring.speed", "carrier.speed")
+        return [Limit("flow", inputs, direction, "the mode matches the mesh's direction of power flow")]
 
     def mass_kg(self) -> float:
         return self.parameters.mass_kg  # not scaled (Table 3.1)

@@ -1,0 +1,1 @@
+"""Packaged catalogue of ashev-clutch: one YAML file per entry."""

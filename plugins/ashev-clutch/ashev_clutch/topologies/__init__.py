@@ -1,0 +1,1 @@
+"""Packaged example topologies of ashev-clutch."""
