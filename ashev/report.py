@@ -198,7 +198,7 @@ def results_report(db, plot_dir=None) -> dict[str, Any]:
     store = Store(db)
     try:
         rows = store.stage_rows()
-        plans = {row["plan"]: store.get_plan(row["plan"]) for row in rows}
+        records = {plan: store.get_plan(plan) for plan in dict.fromkeys(row["plan"] for row in rows)}
     finally:
         store.close()
     stages: dict[tuple[str, str], list[dict]] = {}
@@ -228,31 +228,23 @@ def results_report(db, plot_dir=None) -> dict[str, Any]:
             fig.savefig(path, dpi=110)
             plt.close(fig)
             entry["plot"] = str(path)
-        for plan, spec in plans.items():
+        for plan, record in records.items():
             last = [e for e in report["stages"] if e["plan"] == plan][-1]
-            best = next((r for r in last["rows"] if r["status"] in ("pass", "soc_off_target")), None)
-            if best is not None:
-                directory = Path(plot_dir) / f"best_{plan}_{last['stage']}"
-                last["best_plots"] = [str(p) for p in _best_plots(plan, spec, last["stage"], best, directory)]
+            directory = Path(plot_dir) / f"best_{plan}_{last['stage']}"
+            last["best_plots"] = [str(p) for p in _best_plots(plan, record, last, directory)]
     return report
 
 
-def _best_plots(plan: str, spec: dict | None, stage_name: str, row: dict, directory) -> list:
-    """Re-run a stored optimum with its stage's settings and write its DP plots."""
-    from .errors import InputError
-    from .genome import load_space, topology_dict
+def _best_plots(plan: str, record: dict | None, entry: dict, directory) -> list:
+    """Re-run the best feasible topology of a stage with that stage's settings; its DP plots."""
     from .plots import write_plots
     from .run import run
-    from .screen import StageSpec, load_plan, stage_task, task_topology
+    from .screen import FEASIBLE, stage_settings, stage_topology
 
-    if spec is None:  # a store written before plans were stored: the plan by name, if shipped
-        try:
-            loaded = load_plan(plan)
-        except InputError:
-            return []
-        spec = {"space": loaded.spec.space, "stages": [s.model_dump() for s in loaded.spec.stages]}
-    stage = StageSpec(**next(s for s in spec["stages"] if s["name"] == stage_name))
-    task = stage_task(topology_dict(load_space(spec["space"]), row["genome"]), row["scales"], stage,
-                      f"{plan}:{stage_name}:{row['genome']}")
-    result = run(task_topology(task), stage.cycle, grid=stage.grid or None, skip_unknown_controls=True)
-    return write_plots(result, directory)
+    best = next((r for r in entry["rows"] if r["status"] in FEASIBLE), None)
+    settings = stage_settings(plan, record, entry["stage"])
+    if best is None or settings is None:
+        return []
+    space, stage = settings
+    topology = stage_topology(space, best["genome"], best["scales"], stage)
+    return write_plots(run(topology, stage.cycle, grid=stage.grid or None, skip_unknown_controls=True), directory)

@@ -152,6 +152,32 @@ def stage_task(topology: dict, scales: dict, stage: StageSpec, label: str) -> di
             "controls": stage.controls, "terminal_tolerance": stage.terminal_tolerance, "label": label}
 
 
+def stage_topology(space, genome: str, scales: dict, stage: StageSpec):
+    """The topology a stage evaluates for ``genome`` at ``scales`` (what a worker builds)."""
+    from .genome import topology_dict
+
+    return task_topology(stage_task(topology_dict(space, genome), scales, stage, genome))
+
+
+def plan_record(spec: PlanSpec) -> dict[str, Any]:
+    """What a store keeps of a plan: its space and stages, enough to re-run any stored point."""
+    return {"space": spec.space, "stages": [s.model_dump() for s in spec.stages]}
+
+
+def stage_settings(plan: str, record: dict | None, stage: str):
+    """``(design space, StageSpec)`` of one stage of a stored plan. ``record`` is what the store
+    kept (:func:`plan_record`); ``None`` (a store written before plans were stored) falls back to
+    the shipped plan of that name, and gives ``None`` if there is none."""
+    from .genome import load_space
+
+    if record is None:
+        try:
+            record = plan_record(load_plan(plan).spec)
+        except InputError:
+            return None
+    return load_space(record["space"]), StageSpec(**next(s for s in record["stages"] if s["name"] == stage))
+
+
 def evaluate_point(task: dict[str, Any]) -> dict[str, Any]:
     """Size one topology at one point and score it: the unit of work of a screen."""
     from .run import run
@@ -248,7 +274,7 @@ def screen(plan: Plan, store, *, workers: int = 1, scheduler=None, progress: boo
         "catalogue": files_digest(p for d in registry.catalogue_dirs for p in Path(d).glob("*.yaml")),
         "versions": versions(),
     }
-    store.put_plan(plan.name, {"space": plan.spec.space, "stages": [s.model_dump() for s in plan.spec.stages]})
+    store.put_plan(plan.name, plan_record(plan.spec))
     executor = DaskExecutor(scheduler) if scheduler is not None else LocalExecutor(workers)
     result = ScreenResult()
     survivors = list(plan.genomes)

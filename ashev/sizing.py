@@ -74,19 +74,18 @@ class PatternSearch:
 
     def ask(self) -> list[Point]:
         """Points whose scores are needed next (none once the search is done)."""
+        missing = self.upcoming()
+        return missing if self.spec.complete_poll else missing[:1]
+
+    def upcoming(self) -> list[Point]:
+        """Every point of the current poll not yet scored, in poll order (the start point before
+        the first poll): what an opportunistic poll asks for one by one. Scoring them ahead (on
+        otherwise idle workers) changes nothing but the wait: the search still takes the first
+        improvement in order."""
         if self.done:
             return []
         if self.incumbent is None:
             return [self.start] if self.start not in self.values else []
-        missing = [p for p in self.poll() if p not in self.values]
-        return missing if self.spec.complete_poll else missing[:1]
-
-    def upcoming(self) -> list[Point]:
-        """Every point of the current poll not yet scored, in poll order: what an opportunistic
-        poll asks for one by one. Scoring them ahead (on otherwise idle workers) changes
-        nothing but the wait: the search still takes the first improvement in order."""
-        if self.done or self.incumbent is None:
-            return self.ask()
         return [p for p in self.poll() if p not in self.values]
 
     def poll(self) -> list[Point]:

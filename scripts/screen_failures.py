@@ -16,8 +16,7 @@ import numpy as np
 
 from ashev.assembly import assemble
 from ashev.cycles import load_cycle
-from ashev.genome import load_space, topology_dict
-from ashev.screen import StageSpec, load_plan, stage_task, task_topology
+from ashev.screen import stage_settings, stage_topology
 from ashev.store import Store
 from ashev.table import build_table, grid_settings
 
@@ -56,20 +55,19 @@ def main() -> None:
     parser.add_argument("--class", dest="klass", default=None)
     args = parser.parse_args()
     store = Store(args.store)
-    spec = store.get_plan(args.plan)
-    if spec is None:
-        loaded = load_plan(args.plan)
-        spec = {"space": loaded.spec.space, "stages": [s.model_dump() for s in loaded.spec.stages]}
+    record = store.get_plan(args.plan)
     rows = [r for r in store.stage_rows(args.plan) if r["stage"] == args.stage and not r["passed"]]
     store.close()
-    stage = StageSpec(**next(s for s in spec["stages"] if s["name"] == args.stage))
-    space, cycle = load_space(spec["space"]), load_cycle(stage.cycle)
+    settings = stage_settings(args.plan, record, args.stage)
+    if settings is None:
+        raise SystemExit(f"{args.store}: plan {args.plan!r} is neither stored nor shipped")
+    space, stage = settings
+    cycle = load_cycle(stage.cycle)
     tally = collections.Counter()
     for row in rows:
         if row["status"] != "missing_entries" or (args.klass and row["class"] != args.klass):
             continue
-        topology = task_topology(stage_task(topology_dict(space, row["genome"]), row["scales"], stage, row["genome"]))
-        model = assemble(topology)
+        model = assemble(stage_topology(space, row["genome"], row["scales"], stage))
         table = build_table(model, cycle, grid_settings(stage.controls, model, skip_unknown=True))
         tally[binding_limit(model, table)] += 1
     print(f"{sum(tally.values())} failed with missing entries on stage {args.stage}")
