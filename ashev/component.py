@@ -169,7 +169,8 @@ class State:
     ``choices`` makes the state discrete (its values; the transition returns one of them).
     ``variants`` are alternative transitions selectable by name (the thesis's fixed-voltage
     battery). ``energy_j_per_unit`` is the energy a unit change of the state stores, used to
-    price a missed target in fuel (thesis eq. 6.2).
+    price a missed target in fuel (thesis eq. 6.2). ``tolerance``, if given, is the state's
+    own half-width of the terminal window (in its unit), in place of the programme's default.
     """
 
     name: str
@@ -184,6 +185,7 @@ class State:
     choices: tuple[float, ...] | None = None
     variants: Mapping[str, Callable[..., np.ndarray]] = field(default_factory=dict)
     energy_j_per_unit: float | None = None
+    tolerance: float | None = None
 
     @property
     def discrete(self) -> bool:

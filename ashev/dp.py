@@ -40,7 +40,8 @@ class DPOptions:
 
     ``grid``: points per continuous state (``{"bat.soc": 2001}``); ``initial`` and ``target``
     override the states' defaults (``None`` target: free end); ``tolerance``: half-width of the
-    terminal window; ``terminal_weight``: cost per unit of final deviation from the target,
+    terminal window of a state that declares none, ``tolerances`` per state (overriding both);
+    ``terminal_weight``: cost per unit of final deviation from the target,
     inside the window (the score's eq. 6.2 penalty, so that the programme optimises the score);
     ``variant``: name of an alternative transition (``"nominal"``).
     """
@@ -49,6 +50,7 @@ class DPOptions:
     initial: Mapping[str, float] = field(default_factory=dict)
     target: Mapping[str, float | None] = field(default_factory=dict)
     tolerance: float = 1e-3
+    tolerances: Mapping[str, float] = field(default_factory=dict)
     terminal_weight: Mapping[str, float] = field(default_factory=dict)
     variant: str | None = None
     default_points: int = 1001
@@ -63,6 +65,7 @@ class StateSpec:
     transition: Callable[..., np.ndarray]
     initial: float | None
     target: float | None
+    tolerance: float = 1e-3  # half-width of the terminal window
 
 
 @dataclass
@@ -92,8 +95,8 @@ class DPSolution:
         return self.backward_s + self.forward_s
 
 
-def state_specs(table: LookupTable, options: DPOptions) -> tuple[StateSpec | None, StateSpec | None]:
-    """The continuous and the discrete state of the problem (at most one of each)."""
+def all_state_specs(table: LookupTable, options: DPOptions) -> tuple[list[StateSpec], StateSpec | None]:
+    """The continuous states of the problem (any number) and its discrete state (at most one)."""
     continuous, discrete = [], []
     for component in table.model.topology.instances.values():
         for state in component.states():
@@ -104,26 +107,46 @@ def state_specs(table: LookupTable, options: DPOptions) -> tuple[StateSpec | Non
                 transition = state.transition
             initial = options.initial.get(name, state.initial)
             target = options.target[name] if name in options.target else state.target
-            spec = StateSpec(name, component, state, transition, initial, target)
+            tolerance = options.tolerances.get(name, state.tolerance if state.tolerance else options.tolerance)
+            spec = StateSpec(name, component, state, transition, initial, target, float(tolerance))
             (discrete if state.discrete else continuous).append(spec)
-    if len(continuous) > 1 or len(discrete) > 1:
-        names = [s.name for s in continuous + discrete]
-        raise InputError(f"this dynamic programme handles one continuous and one discrete state, got {names}")
+    if len(discrete) > 1:
+        raise InputError(f"this dynamic programme handles one discrete state, got {[s.name for s in discrete]}")
+    names = {s.name for s in continuous}
     for name in options.grid:
-        if not continuous or name != continuous[0].name:
+        if name not in names:
             raise InputError(f"unknown continuous state {name!r}", field="grid")
-    return (continuous[0] if continuous else None), (discrete[0] if discrete else None)
+    for name in options.tolerances:
+        if name not in names:
+            raise InputError(f"unknown continuous state {name!r}", field="tolerance")
+    return continuous, (discrete[0] if discrete else None)
 
 
-def _inputs(table: LookupTable, spec: StateSpec | None, t: int, combos: np.ndarray) -> list[np.ndarray]:
-    if spec is None:
+def state_specs(table: LookupTable, options: DPOptions) -> tuple[StateSpec | None, StateSpec | None]:
+    """The continuous and the discrete state of a one-state problem."""
+    continuous, discrete = all_state_specs(table, options)
+    if len(continuous) > 1:
+        raise InputError(f"one continuous state expected, got {[s.name for s in continuous]} "
+                         "(several are solved by ashev.dp_grid)")
+    return (continuous[0] if continuous else None), discrete
+
+
+def _inputs(table: LookupTable, specs, t: int, combos: np.ndarray) -> list[np.ndarray]:
+    """The transition inputs of ``specs`` (one state, a list of them, or None), concatenated."""
+    if specs is None:
         return []
-    arrays = table.state_inputs[spec.name]
-    return [arrays[spec.component.dotted(i)][t, combos] for i in spec.state.inputs]
+    out = []
+    for spec in specs if isinstance(specs, list) else [specs]:
+        arrays = table.state_inputs[spec.name]
+        out += [arrays[spec.component.dotted(i)][t, combos] for i in spec.state.inputs]
+    return out
 
 
-def prepare_steps(table: LookupTable, cont: StateSpec | None, disc: StateSpec | None) -> list[Step]:
-    """Feasible combinations per step, merged where they give the same state inputs."""
+def prepare_steps(table: LookupTable, cont, disc: StateSpec | None) -> list[Step]:
+    """Feasible combinations per step, merged where they give the same state inputs.
+
+    ``cont`` is the continuous state, or a list of them (their inputs are concatenated in
+    ``Step.inputs``)."""
     total = np.zeros(table.feasible.shape)
     for array in table.costs.values():
         total += array
@@ -206,7 +229,7 @@ class Problem:
         if target is not None:
             J[:] = weight * np.abs(self.grid - target)
         if target is not None and not free:
-            tol = self.options.tolerance
+            tol = self.cont.tolerance
             low, high = max(target - tol, self.grid[0]), min(target + tol, self.grid[-1])
             J[:, (self.grid < low - 1e-12) | (self.grid > high + 1e-12)] = BIG
         if self.disc is not None and self.disc.target is not None:
@@ -426,6 +449,12 @@ def _edge(J_row: np.ndarray, grid: np.ndarray, lower: float, upper: float, *, lo
 def solve(table: LookupTable, options: DPOptions | None = None) -> DPSolution:
     """Optimal control of ``table`` by dynamic programming; falls back to a free end state when
     the terminal condition cannot be met from the initial state."""
+    options = options or DPOptions()
+    continuous, discrete = all_state_specs(table, options)
+    if len(continuous) > 1:
+        from .dp_grid import GridProblem  # its terminal condition is a penalty: nothing to relax
+
+        return GridProblem(table, options, continuous, discrete).solve()
     problem = Problem(table, options)
     solution = problem.solve()
     if solution.status != "ok":

@@ -172,13 +172,32 @@ def dp_options(topology: Topology, grid: Mapping[str, int] | None = None, **over
         grid={**raw.get("grid", {}), **(grid or {})},
         initial=dict(raw.get("initial", {})),
         target=dict(raw.get("target", {})),
-        tolerance=float(raw.get("tolerance", dynamic_programme.DPOptions.tolerance)),
+        tolerance=_tolerance(raw.get("tolerance"), topology)[0],
+        tolerances=_tolerance(raw.get("tolerance"), topology)[1],
         variant=raw.get("variant"),
     )
     for key, value in overrides.items():
         if value is not None:
             setattr(options, key, value)
     return options
+
+
+def _tolerance(raw, topology: Topology) -> tuple[float, dict[str, float]]:
+    """``dp.tolerance``: one number for every state, or a mapping state -> number."""
+    default = dynamic_programme.DPOptions.tolerance
+    if raw is None:
+        return default, {}
+    if isinstance(raw, Mapping):
+        values = raw.items()
+    else:
+        values = [(None, raw)]
+    out = {}
+    for name, value in values:
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or value < 0:
+            where = "dp.tolerance" + (f".{name}" if name else "")
+            raise InputError("must be a non-negative number", file=topology.source, field=where)
+        out[name] = float(value)
+    return (out.pop(None), {}) if None in out else (default, out)
 
 
 def apply_accessory_load(topology: Topology, watts: float) -> None:
@@ -282,8 +301,7 @@ def score_solution(model, table, cycle, solution, options, fail_value) -> RunRes
 
 def _score(model, table, cycle, solution, options, fail_value) -> RunResult:
     base = dict(topology=model.topology.name, cycle=cycle.name, distance_km=cycle.distance_km)
-    problem_states = dynamic_programme.state_specs(table, options)
-    cont = problem_states[0]
+    continuous, _ = dynamic_programme.all_state_specs(table, options)
     weights = state_penalty_weights(model)
     states = {name: {"initial": float(v[0]), "final": float(v[-1])} for name, v in solution.states.items()}
     if solution.missed_steps and solution.status == "infeasible":
@@ -292,13 +310,13 @@ def _score(model, table, cycle, solution, options, fail_value) -> RunResult:
                          states=states, missed_steps=missed, model=model, table=table,
                          message=f"the state cannot be kept within its bounds from step {missed[0]}")
     penalty, off_target = 0.0, False
-    if cont is not None:
+    for cont in continuous:
         x = solution.states[cont.name]
         weight = weights.get(cont.name, 0.0)
         if cont.target is not None:
             miss = abs(x[-1] - cont.target)
             penalty += miss * weight
-            off_target = miss > options.tolerance + 1e-9
+            off_target = off_target or miss > cont.tolerance + 1e-9
         state = cont.state
         violation = np.sum(np.maximum(state.lower - x, 0.0) + np.maximum(x - state.upper, 0.0))
         penalty += violation * weight
@@ -381,9 +399,9 @@ def replay(model, table, cycle, controls, options, fail_value) -> RunResult:
             feasible &= margin >= -1e-9
     for name in model.variables:
         feasible &= np.isfinite(out[name])
-    cont, disc = dynamic_programme.state_specs(table, options)
+    continuous, disc = dynamic_programme.all_state_specs(table, options)
     states: dict[str, np.ndarray] = {}
-    for spec in (cont, disc):
+    for spec in (*continuous, disc):
         if spec is None:
             continue
         x = np.empty(steps + 1)

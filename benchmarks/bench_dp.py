@@ -17,7 +17,12 @@ Timed: backward and forward passes (compilation excluded, reported apart). Print
 for the thesis's fixed-voltage transitions, and the line before it the same figures for the
 SOC-dependent equivalent circuit.
 
-    python benchmarks/bench_dp.py [--points 2001] [--skip-baseline]
+First, when the ashev-supercap plugin is installed, the two-state programme (``ashev.dp_grid``)
+on its example topology ``parallel_supercap`` over UDDS at the stated grid (default 201 x 51):
+
+    two_state: grid=201x51 steps=<n> controls_per_step=<m> dp_s=<s> ns_per_point_control=<ns> ...
+
+    python benchmarks/bench_dp.py [--points 2001] [--skip-baseline] [--two-state-grid 201x51 | --skip-two-state]
 """
 
 from __future__ import annotations
@@ -97,7 +102,11 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=2001)
     parser.add_argument("--skip-baseline", action="store_true")
+    parser.add_argument("--two-state-grid", default="201x51", help="bat.soc x cap.voltage points")
+    parser.add_argument("--skip-two-state", action="store_true")
     args = parser.parse_args()
+    if not args.skip_two_state:
+        two_state(*(int(v) for v in args.two_state_grid.lower().split("x")))
 
     topology = ashev.load_topology("powersplit")
     model = ashev.assemble(topology)
@@ -136,6 +145,37 @@ def main() -> None:
                      f"same_optimum={'true' if same else 'false'}")
     print(f"soc_dependent: {lines[0]}")
     print(lines[1])
+
+
+def two_state(soc_points: int, voltage_points: int) -> None:
+    """The two-state programme on the supercapacitor plugin's example, over UDDS."""
+    from ashev.dp_grid import GridProblem
+    from ashev.errors import InputError
+    from ashev.table import grid_settings
+
+    try:
+        topology = ashev.load_topology("parallel_supercap")
+    except InputError:
+        print("two_state: skipped (install ./plugins/ashev-supercap)")
+        return
+    model = ashev.assemble(topology)
+    table = build_table(model, load_cycle("udds"), grid_settings(topology.spec.controls, model))
+    options = DPOptions(grid={"bat.soc": soc_points, "cap.voltage": voltage_points},
+                        terminal_weight=state_penalty_weights(model))
+    GridProblem(table, options.__class__(**{**options.__dict__, "grid": {"bat.soc": 5, "cap.voltage": 3}}),
+                *dp_module.all_state_specs(table, options)).solve()  # compile
+    start = time.perf_counter()
+    problem = GridProblem(table, options, *dp_module.all_state_specs(table, options))
+    prepare = time.perf_counter() - start
+    solution = problem.solve()
+    dp_s = prepare + solution.backward_s + solution.forward_s
+    controls = np.array([s.combos.size for s in problem.steps])
+    pairs = float(controls.sum()) * soc_points * voltage_points
+    print(f"two_state: grid={soc_points}x{voltage_points} steps={table.steps} "
+          f"controls_per_step={controls.mean():.0f} prepare_s={prepare:.2f} backward_s={solution.backward_s:.2f} "
+          f"forward_s={solution.forward_s:.2f} dp_s={dp_s:.2f} "
+          f"ns_per_point_control={1e9 * solution.backward_s / pairs:.2f} status={solution.status} "
+          f"fuel_g={solution.cost:.3f}")
 
 
 if __name__ == "__main__":

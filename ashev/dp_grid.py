@@ -1,0 +1,371 @@
+"""Dynamic programming over several continuous states on a tensor grid.
+
+A battery beside a supercapacitor gives two continuous states. Their cost-to-go lives on the
+product of the states' uniform grids and is interpolated multilinearly. Each state's
+transition depends on its own value and the step's table entry only, so the next value of a
+state is computed once per (grid value of that state, control) and shared by the whole grid.
+
+An interpolated value is infeasible when a corner it actually uses (non-zero weight) is. Hard
+bounds are the states' ranges and the table's limits. The terminal window is not a hard bound
+here: with no boundary lines, a hard window would shrink the feasible region by a cell at each
+step wherever a state moves by less than a cell. Instead the final cost outside the window
+rises steeply (``WINDOW_PENALTY`` times the state's fuel price per unit, an exact penalty: it
+exceeds what any state is worth), so the optimum keeps to the window wherever it can; the
+forward pass prices its last step with the exact terminal cost, and reports ``off_target``
+when a window is still missed.
+
+The single-state programme (:mod:`ashev.dp`) stays the fast path for one continuous state.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from numba import njit, prange
+
+from . import dp_kernel
+from .dp import DPOptions, DPSolution, StateSpec, Step, prepare_steps
+from .errors import InputError
+
+BIG = dp_kernel.BIG
+LIMIT = dp_kernel.LIMIT
+SNAP = 1e-9  # landing this close to a grid point (in cells) counts as on it
+WINDOW_PENALTY = 100.0
+
+
+@njit(cache=True, parallel=True)
+def cell_positions(next_state, x0, h, n, index, weight):
+    """Grid cell and weight of every next state ``next_state[d, i, k]`` (state d from its grid
+    value i under control k); index -1 if outside the grid.
+
+    ``index`` is the cell's lower grid index (at most ``n[d] - 2``) and ``weight`` the fraction
+    towards the upper one, snapped to 0 or 1 within ``SNAP``. Controls are the last axis, so
+    that the backward pass reads them contiguously.
+    """
+    D, points, m = next_state.shape
+    for d in range(D):
+        last = n[d] - 1
+        for i in prange(min(points, n[d])):
+            for k in range(m):
+                x = next_state[d, i, k]
+                t = (x - x0[d]) / h[d]
+                if not (t >= -SNAP and t <= last + SNAP):  # also catches NaN
+                    index[d, i, k] = -1
+                    weight[d, i, k] = 0.0
+                    continue
+                t = min(max(t, 0.0), float(last))
+                j = min(int(t), last - 1)
+                w = t - j
+                if w < SNAP:
+                    w = 0.0
+                elif w > 1.0 - SNAP:
+                    w = 1.0
+                index[d, i, k] = j
+                weight[d, i, k] = w
+
+
+@njit(cache=True, inline="always")
+def _multilinear(J_row, D, corners, base, strides, wts):
+    """Multilinear interpolation over the 2**D corners from ``base``; BIG if a used corner is."""
+    total = 0.0
+    for c in range(corners):
+        w = 1.0
+        offset = 0
+        for d in range(D):
+            if (c >> d) & 1:
+                w *= wts[d]
+                offset += strides[d]
+            else:
+                w *= 1.0 - wts[d]
+        if w <= 0.0:
+            continue
+        value = J_row[base + offset]
+        if value >= LIMIT:
+            return BIG
+        total += w * value
+    return total
+
+
+@njit(cache=True, inline="always")
+def _bilinear(J_row, base, stride, w0, w1):
+    """The two-state case of :func:`_multilinear`, unrolled."""
+    total = 0.0
+    c = (1.0 - w0) * (1.0 - w1)
+    if c > 0.0:
+        v = J_row[base]
+        if v >= LIMIT:
+            return BIG
+        total += c * v
+    c = (1.0 - w0) * w1
+    if c > 0.0:
+        v = J_row[base + 1]
+        if v >= LIMIT:
+            return BIG
+        total += c * v
+    c = w0 * (1.0 - w1)
+    if c > 0.0:
+        v = J_row[base + stride]
+        if v >= LIMIT:
+            return BIG
+        total += c * v
+    c = w0 * w1
+    if c > 0.0:
+        v = J_row[base + stride + 1]
+        if v >= LIMIT:
+            return BIG
+        total += c * v
+    return total
+
+
+@njit(cache=True, parallel=True)
+def backward_step(J_next, index, weight, n, strides, cost, next_discrete, J_out):
+    """``J_out[g, p] = min_k cost[k] + J_next[g'(g, k), x'(p, k)]`` over the flattened grid."""
+    G, N = J_out.shape
+    D = n.shape[0]
+    m = cost.shape[0]
+    corners = 1 << D
+    for g in range(G):
+        for p in prange(N):
+            best = BIG
+            if D == 2:
+                i0 = p // strides[0]
+                i1 = p % n[1]
+                idx0, idx1 = index[0, i0], index[1, i1]
+                w0s, w1s = weight[0, i0], weight[1, i1]
+                for k in range(m):
+                    gn = next_discrete[g, k]
+                    j0, j1 = idx0[k], idx1[k]
+                    if gn < 0 or j0 < 0 or j1 < 0:
+                        continue
+                    value = cost[k] + _bilinear(J_next[gn], j0 * strides[0] + j1, strides[0], w0s[k], w1s[k])
+                    if value < best:
+                        best = value
+            else:
+                digits = np.empty(D, dtype=np.int64)
+                wts = np.empty(D)
+                for d in range(D):
+                    digits[d] = (p // strides[d]) % n[d]
+                for k in range(m):
+                    gn = next_discrete[g, k]
+                    if gn < 0:
+                        continue
+                    base = 0
+                    ok = True
+                    for d in range(D):
+                        j = index[d, digits[d], k]
+                        if j < 0:
+                            ok = False
+                            break
+                        base += j * strides[d]
+                        wts[d] = weight[d, digits[d], k]
+                    if not ok:
+                        continue
+                    value = cost[k] + _multilinear(J_next[gn], D, corners, base, strides, wts)
+                    if value < best:
+                        best = value
+            J_out[g, p] = best if best < LIMIT else BIG
+
+
+@njit(cache=True)
+def best_control(J_next, index, weight, strides, cost, next_discrete, g):
+    """Cheapest control from one state (``index``/``weight`` are ``(D, m)``); -1 if none."""
+    D, m = index.shape
+    corners = 1 << D
+    wts = np.empty(D)
+    best, arg = BIG, -1
+    for k in range(m):
+        gn = next_discrete[g, k]
+        if gn < 0:
+            continue
+        base = 0
+        ok = True
+        for d in range(D):
+            if index[d, k] < 0:
+                ok = False
+                break
+            base += index[d, k] * strides[d]
+            wts[d] = weight[d, k]
+        if not ok:
+            continue
+        value = cost[k] + _multilinear(J_next[gn], D, corners, base, strides, wts)
+        if value < best:
+            best, arg = value, k
+    return best, arg
+
+
+class GridProblem:
+    """A dynamic programme with several continuous states (and at most one discrete state)."""
+
+    def __init__(self, table, options: DPOptions, conts: list[StateSpec], disc: StateSpec | None):
+        self.table, self.options, self.conts, self.disc = table, options, conts, disc
+        self.dt = table.dt_s
+        self.grids = []
+        for spec in conts:
+            points = int(options.grid.get(spec.name, options.default_points))
+            if points < 2:
+                raise InputError("a state grid needs at least 2 points", field=f"grid.{spec.name}")
+            self.grids.append(np.linspace(spec.state.lower, spec.state.upper, points))
+        self.n = np.array([g.size for g in self.grids], dtype=np.int64)
+        self.x0 = np.array([g[0] for g in self.grids])
+        self.h = np.array([g[1] - g[0] for g in self.grids])
+        self.strides = np.array([int(np.prod(self.n[d + 1:])) for d in range(len(conts))], dtype=np.int64)
+        self.discrete_values = np.asarray(disc.state.choices) if disc else np.zeros(1)
+        self.steps = prepare_steps(table, conts, disc)
+        self.input_slices, start = [], 0
+        for spec in conts:
+            self.input_slices.append(slice(start, start + len(spec.state.inputs)))
+            start += len(spec.state.inputs)
+
+    # -- transitions ------------------------------------------------------------------------
+    def next_states(self, step: Step, points: list[np.ndarray]) -> np.ndarray:
+        """``out[d, i, k]``: state d's next value from ``points[d][i]`` under control k."""
+        m = step.combos.size
+        out = np.full((len(self.conts), max(p.size for p in points), m), np.nan)
+        for d, spec in enumerate(self.conts):
+            inputs = [a[None, :] for a in step.inputs[self.input_slices[d]]]
+            x = points[d][:, None]
+            out[d, : points[d].size] = np.asarray(spec.transition(x, self.dt, *inputs), dtype=float)
+        return out
+
+    def next_discrete(self, step: Step) -> np.ndarray:
+        if self.disc is None:
+            return np.zeros((1, step.combos.size), dtype=np.int64)
+        g = self.discrete_values[:, None]
+        inputs = [a[None, :] for a in step.discrete_inputs]
+        nxt = np.broadcast_to(np.asarray(self.disc.transition(g, self.dt, *inputs), dtype=float),
+                              (g.shape[0], step.combos.size))
+        index = np.full(nxt.shape, -1, dtype=np.int64)
+        ok = np.isfinite(nxt)
+        index[ok] = np.searchsorted(self.discrete_values, nxt[ok])
+        return index
+
+    def positions(self, nxt: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        index = np.full(nxt.shape, -1, dtype=np.int64)
+        weight = np.zeros(nxt.shape)
+        cell_positions(np.ascontiguousarray(nxt), self.x0, self.h, self.n, index, weight)
+        return index, weight
+
+    # -- terminal condition -----------------------------------------------------------------
+    def terminal_cost(self, x: list[np.ndarray], free: bool) -> np.ndarray:
+        """Final cost at states ``x[d]`` (arrays that broadcast): the priced miss of each
+        target, plus the window penalty beyond its tolerance unless the end is free."""
+        total = 0.0
+        for d, spec in enumerate(self.conts):
+            if spec.target is None:
+                continue
+            weight = float(self.options.terminal_weight.get(spec.name, 0.0))
+            miss = np.abs(x[d] - spec.target)
+            total = total + weight * miss
+            if not free:
+                total = total + WINDOW_PENALTY * (weight or 1.0) * np.maximum(miss - spec.tolerance, 0.0)
+        return np.asarray(total, dtype=float)
+
+    def terminal(self, free: bool) -> np.ndarray:
+        D = len(self.conts)
+        axes = [self.grids[d].reshape([-1 if e == d else 1 for e in range(D)]) for d in range(D)]
+        J = np.broadcast_to(self.terminal_cost(axes, free), tuple(self.n)).reshape(1, -1)
+        J = np.repeat(J, self.discrete_values.size, axis=0)
+        if self.disc is not None and self.disc.target is not None:
+            J[self.discrete_values != self.disc.target, :] = BIG
+        return J
+
+    # -- solution ---------------------------------------------------------------------------
+    def solve(self, *, free_end: bool = False) -> DPSolution:
+        T = len(self.steps)
+        G, N = self.discrete_values.size, int(np.prod(self.n))
+        start = time.perf_counter()
+        J = np.empty((T + 1, G, N))
+        J[T] = self.terminal(free_end)
+        self.free_end = free_end
+        iterator = range(T - 1, -1, -1)
+        if self.options.progress:
+            from tqdm import tqdm
+
+            iterator = tqdm(iterator, total=T, desc="dynamic programme", delay=1.0, leave=False)
+        for t in iterator:
+            step = self.steps[t]
+            index, weight = self.positions(self.next_states(step, self.grids))
+            backward_step(J[t + 1], index, weight, self.n, self.strides, step.cost, self.next_discrete(step), J[t])
+        backward_s = time.perf_counter() - start
+        start = time.perf_counter()
+        solution = self.forward(J)
+        solution.backward_s = backward_s
+        solution.forward_s = time.perf_counter() - start
+        return solution
+
+    def _value_at(self, J_row_set, x: np.ndarray, g: int) -> float:
+        """Interpolated cost-to-go of the state vector ``x`` in discrete state ``g``."""
+        pos = (x - self.x0) / self.h
+        if np.any(~(pos >= -SNAP)) or np.any(pos > self.n - 1 + SNAP):
+            return BIG
+        pos = np.clip(pos, 0, self.n - 1)
+        index = np.minimum(pos.astype(np.int64), self.n - 2)
+        w = pos - index
+        w = np.where(w < SNAP, 0.0, np.where(w > 1 - SNAP, 1.0, w))
+        return float(_multilinear(J_row_set[g], len(self.conts), 1 << len(self.conts),
+                                  int(index @ self.strides), self.strides, w))
+
+    def forward(self, J) -> DPSolution:
+        T = len(self.steps)
+        x = np.array([float(spec.initial) for spec in self.conts])
+        candidates = range(self.discrete_values.size)
+        if self.disc is not None and self.disc.initial is not None:
+            candidates = [int(np.searchsorted(self.discrete_values, self.disc.initial))]
+        to_go, g = min((self._value_at(J[0], x, c), c) for c in candidates)
+        combos = np.full(T, -1, dtype=np.int64)
+        stage = np.zeros(T)
+        xs = np.full((len(self.conts), T + 1), np.nan)
+        gs = np.full(T + 1, np.nan)
+        xs[:, 0], gs[0] = x, self.discrete_values[g]
+        missed = []
+        for t, step in enumerate(self.steps):
+            nd = self.next_discrete(step)
+            nxt = self.next_states(step, [np.array([v]) for v in x])[:, 0, :]  # (D, m)
+            if t == T - 1:
+                k = self._last_control(step, nxt, nd[g])
+            else:
+                index, weight = self.positions(nxt[:, None, :])
+                _, k = best_control(J[t + 1], index[:, 0, :], weight[:, 0, :], self.strides, step.cost, nd, g)
+            if k < 0:
+                k = self._fallback(step, nxt, nd[g])
+                missed.append(t)
+                if k < 0:
+                    break
+            combos[t] = step.combos[k]
+            stage[t] = step.cost[k]
+            x = np.clip(nxt[:, k], self.x0, self.x0 + (self.n - 1) * self.h)
+            g = int(nd[g, k])
+            xs[:, t + 1], gs[t + 1] = x, self.discrete_values[g]
+        states = {spec.name: xs[d] for d, spec in enumerate(self.conts)}
+        if self.disc is not None:
+            states[self.disc.name] = gs
+        if to_go >= LIMIT or missed:
+            status = "infeasible"
+        elif any(spec.target is not None and not abs(xs[d, -1] - spec.target) <= spec.tolerance + 1e-9
+                 for d, spec in enumerate(self.conts)):
+            status = "off_target"
+        else:
+            status = "ok"
+        return DPSolution(status, float(stage.sum()), combos, states, stage, float(to_go), 0.0, 0.0, missed)
+
+    def _last_control(self, step, nxt: np.ndarray, nd_row: np.ndarray) -> int:
+        """The last step, priced with the exact terminal cost rather than its interpolation."""
+        upper = (self.x0 + (self.n - 1) * self.h)[:, None]
+        ok = np.all(np.isfinite(nxt) & (nxt >= self.x0[:, None] - 1e-12) & (nxt <= upper + 1e-12), axis=0)
+        ok &= nd_row >= 0
+        if self.disc is not None and self.disc.target is not None:
+            ok &= self.discrete_values[np.maximum(nd_row, 0)] == self.disc.target
+        if not ok.any():
+            return -1
+        final = self.terminal_cost(list(np.where(ok, nxt, 0.0)), self.free_end)
+        return int(np.argmin(np.where(ok, step.cost + final, BIG)))
+
+    def _fallback(self, step, nxt: np.ndarray, nd_row: np.ndarray) -> int:
+        """Where no control reaches a feasible continuation: the cheapest that stays in bounds."""
+        upper = (self.x0 + (self.n - 1) * self.h)[:, None]
+        ok = np.all(np.isfinite(nxt) & (nxt >= self.x0[:, None] - 1e-12) & (nxt <= upper + 1e-12), axis=0)
+        ok &= nd_row >= 0
+        if not ok.any():
+            return -1
+        return int(np.argmin(np.where(ok, step.cost, BIG)))

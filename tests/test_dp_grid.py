@@ -1,0 +1,114 @@
+"""The two-state dynamic programme (ashev.dp_grid) against exhaustive enumeration."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+from ashev.dp import DPOptions, solve
+from ashev.dp_grid import GridProblem
+
+from test_dp import Gear, Storage, make_table
+
+WEIGHT = {"a.x": 1e3, "b.x": 1e3}  # fuel per unit of final miss: a window miss never pays
+
+
+def enumerate_two(table, combos, moves, x0, tol, lower=0.0, upper=1.0, gear0=None):
+    """Cheapest sequence of combinations ending with both states within ``tol`` of ``x0``."""
+    best = np.inf
+    for sequence in itertools.product(range(len(combos)), repeat=table.steps):
+        x, g, total = list(x0), gear0, 0.0
+        for t, k in enumerate(sequence):
+            if not table.feasible[t, k]:
+                break
+            x, g, valid = moves(x, g, combos[k])
+            if not valid or any(v < lower - 1e-12 or v > upper + 1e-12 for v in x):
+                break
+            total += table.costs["c"][t, k]
+        else:
+            if all(abs(v - v0) <= tol + 1e-12 for v, v0 in zip(x, x0)) and total < best:
+                best = total
+    return best
+
+
+def test_two_states_on_grid_equal_enumeration():
+    rng = np.random.default_rng(21)
+    a, b = Storage("a"), Storage("b", initial=0.3, target=0.3)
+    table, combos = make_table([a, b], rng, 4, {("a.x", "a.u"): [-1, 0, 1], ("b.x", "b.u"): [-2, 0, 1]})
+    options = DPOptions(grid={"a.x": 11, "b.x": 11}, tolerance=1e-9, terminal_weight=WEIGHT)
+    solution = solve(table, options)
+
+    def moves(x, g, combo):
+        return [round((x[0] + combo[0] * 0.1) / 0.1) * 0.1, round((x[1] + combo[1] * 0.1) / 0.1) * 0.1], g, True
+
+    best = enumerate_two(table, combos, moves, [0.5, 0.3], 1e-9)
+    assert np.isfinite(best)
+    assert solution.status == "ok"
+    assert solution.cost == pytest.approx(best, abs=1e-12)
+    assert solution.cost_to_go == pytest.approx(best, abs=1e-12)
+    assert abs(solution.states["a.x"][-1] - 0.5) < 1e-9 and abs(solution.states["b.x"][-1] - 0.3) < 1e-9
+
+
+def test_two_states_and_a_gear_equal_enumeration():
+    rng = np.random.default_rng(4)
+    a, b, gear = Storage("a"), Storage("b"), Gear()
+    inputs = {("a.x", "a.u"): [-1, 0, 1], ("b.x", "b.u"): [-1, 1], ("g.gear", "g.choice"): [0, 1, 2]}
+    table, combos = make_table([a, b, gear], rng, 4, inputs, infeasible=0.1)
+    solution = solve(table, DPOptions(grid={"a.x": 11, "b.x": 11}, tolerance=1e-9, terminal_weight=WEIGHT))
+
+    def moves(x, g, combo):
+        u, v, choice = combo
+        nxt = [round((x[0] + u * 0.1) / 0.1) * 0.1, round((x[1] + v * 0.1) / 0.1) * 0.1]
+        return nxt, choice, abs(choice - g) <= 1
+
+    best = enumerate_two(table, combos, moves, [0.5, 0.5], 1e-9, gear0=0)
+    assert np.isfinite(best)
+    assert solution.status == "ok"
+    assert solution.cost == pytest.approx(best, abs=1e-12)
+    gears = solution.states["g.gear"]
+    assert gears[0] == 0 and np.all(np.abs(np.diff(gears)) <= 1)
+
+
+def test_off_grid_two_state_forward_cost_is_close_to_the_enumerated_optimum():
+    rng = np.random.default_rng(9)
+    a, b = Storage("a", step=0.037, exact=False), Storage("b", step=0.051, exact=False)
+    costs = rng.uniform(1.0, 10.0, (5, 9))
+    table, combos = make_table([a, b], rng, 5, {("a.x", "a.u"): [-1, 0, 1], ("b.x", "b.u"): [-1, 0, 1]},
+                               costs=costs, infeasible=0.1)
+
+    def moves(x, g, combo):
+        return [x[0] + combo[0] * 0.037, x[1] + combo[1] * 0.051], g, True
+
+    best = enumerate_two(table, combos, moves, [0.5, 0.5], 0.03)
+    solution = solve(table, DPOptions(grid={"a.x": 201, "b.x": 201}, tolerance=0.03, terminal_weight=WEIGHT))
+    assert np.isfinite(best)
+    assert solution.status == "ok"
+    assert all(abs(solution.states[n][-1] - 0.5) <= 0.03 + 1e-12 for n in ("a.x", "b.x"))
+    # Stated tolerance: the forward-simulated cost is within 1 % of the exhaustive optimum.
+    assert best - 1e-9 <= solution.cost <= best * 1.01
+
+
+def test_an_unreachable_window_is_reported_off_target():
+    rng = np.random.default_rng(2)
+    a, b = Storage("a"), Storage("b", initial=0.5, target=0.9)
+    table, _ = make_table([a, b], rng, 2, {("a.x", "a.u"): [-1, 0, 1], ("b.x", "b.u"): [-1, 0, 1]}, infeasible=0.0)
+    solution = solve(table, DPOptions(grid={"a.x": 11, "b.x": 11}, tolerance=1e-9, terminal_weight=WEIGHT))
+    assert solution.status == "off_target"
+    assert solution.states["b.x"][-1] == pytest.approx(0.7)  # as close as two steps of +0.1 get
+    assert abs(solution.states["a.x"][-1] - 0.5) < 1e-9
+
+
+def test_the_grid_problem_is_chosen_for_two_continuous_states():
+    rng = np.random.default_rng(0)
+    a, b = Storage("a"), Storage("b")
+    table, _ = make_table([a, b], rng, 2, {("a.x", "a.u"): [0], ("b.x", "b.u"): [0]}, infeasible=0.0)
+    problem = GridProblem(table, DPOptions(grid={"a.x": 5, "b.x": 3}), *_specs(table))
+    assert problem.strides.tolist() == [3, 1] and problem.n.tolist() == [5, 3]
+
+
+def _specs(table):
+    from ashev.dp import all_state_specs
+
+    return all_state_specs(table, DPOptions(grid={"a.x": 5, "b.x": 3}))
