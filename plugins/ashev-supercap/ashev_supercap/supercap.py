@@ -1,0 +1,103 @@
+"""A supercapacitor: an ideal capacitance behind a series resistance, on the bus through a
+DC/DC converter.
+
+One electrical port on the bus; the bus voltage is the node's (the battery's nominal voltage),
+since the converter adapts the capacitor's voltage to it. The converter's bus-side current is a
+required control (``<instance>.terminal.current``, positive when the capacitor delivers power to
+the bus), so the dynamic programme splits the bus's power between the battery and the
+capacitor at every step; the battery takes the rest.
+
+The capacitor's voltage is the component's state, a second continuous state beside the
+battery's state of charge. Delivering ``P = I_bus * V_bus`` needs ``P_c = P / eta`` at the
+capacitor on discharge and gives ``P_c = P * eta`` on charge (converter losses always cost
+energy); the capacitor current solves ``P_c = I * (V - R * I)``:
+
+    I = (V - sqrt(V**2 - 4 R P_c)) / (2 R),        V_next = V - I * dt / C
+
+infeasible beyond the matched-load power (negative discriminant) or the cells' current limit.
+The voltage window [V_min, V_max] bounds the state; half the rated voltage is the usual lower
+end (three quarters of the energy usable).
+
+Scaling: modules in parallel, so capacitance, currents and mass times ``S`` and resistance
+divided by ``S``; the voltages stay.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydantic import Field, model_validator
+
+from ashev import Component, ComponentParameters, Control, Port, State
+
+
+class SupercapacitorParameters(ComponentParameters):
+    capacitance_f: float = Field(gt=0, description="pack capacitance at scale 1")
+    series_resistance_ohm: float = Field(gt=0, description="pack ESR (DC) at scale 1")
+    min_voltage_v: float = Field(gt=0, description="lower end of the voltage window")
+    max_voltage_v: float = Field(gt=0, description="upper end of the voltage window (rated voltage)")
+    initial_voltage_v: float = Field(gt=0, description="initial and (charge sustaining) final voltage")
+    max_cell_current_a: float = Field(gt=0, description="largest capacitor current at scale 1")
+    max_bus_current_a: float = Field(gt=0, description="converter's bus-side current limit at scale 1")
+    converter_efficiency: float = Field(gt=0, le=1)
+    control_points: int = Field(9, ge=2, description="points of the bus-current control grid")
+    voltage_tolerance_v: float = Field(0.5, gt=0, description="half-width of the final voltage window")
+    mass_kg: float = Field(ge=0, description="pack mass at scale 1")
+
+    @model_validator(mode="after")
+    def _window(self):
+        if not self.min_voltage_v < self.max_voltage_v:
+            raise ValueError("need min_voltage_v < max_voltage_v")
+        if not self.min_voltage_v <= self.initial_voltage_v <= self.max_voltage_v:
+            raise ValueError("need min_voltage_v <= initial_voltage_v <= max_voltage_v")
+        return self
+
+
+class Supercapacitor(Component):
+    type_name = "supercapacitor"
+    description = "Supercapacitor: capacitance and series resistance behind a DC/DC converter; voltage as a state"
+    Parameters = SupercapacitorParameters
+    ports = (Port("terminal", "electrical", "converter's bus terminal"),)
+
+    def capacitance_f(self) -> float:
+        return self.parameters.capacitance_f * self.scale
+
+    def resistance_ohm(self) -> float:
+        return self.parameters.series_resistance_ohm / self.scale
+
+    def capacitor_current(self, voltage, bus_power):
+        """Capacitor current [A] (positive on discharge) for a power delivered to the bus;
+        NaN beyond the matched-load power or the current limit."""
+        p = self.parameters
+        bus_power = np.asarray(bus_power, dtype=float)
+        power = np.where(bus_power > 0, bus_power / p.converter_efficiency, bus_power * p.converter_efficiency)
+        voltage = np.asarray(voltage, dtype=float)
+        r = self.resistance_ohm()
+        discriminant = voltage * voltage - 4.0 * r * power
+        with np.errstate(invalid="ignore"):
+            current = (voltage - np.sqrt(discriminant)) / (2.0 * r)
+        limit = p.max_cell_current_a * self.scale
+        return np.where((discriminant >= 0) & (np.abs(current) <= limit), current, np.nan)
+
+    def transition(self, voltage, dt_s, current, bus_voltage):
+        bus_power = np.asarray(current) * np.asarray(bus_voltage)
+        return voltage - self.capacitor_current(voltage, bus_power) * dt_s / self.capacitance_f()
+
+    def stored_energy_j(self, voltage):
+        return 0.5 * self.capacitance_f() * np.asarray(voltage, dtype=float) ** 2
+
+    def controls(self):
+        p = self.parameters
+        limit = p.max_bus_current_a * self.scale
+        return [Control("terminal.current", required=True, lower=-limit, upper=limit, points=p.control_points,
+                        description="converter's bus-side current (positive: to the bus)")]
+
+    def states(self):
+        p = self.parameters
+        # A unit of voltage stores C * V of energy near the target: the price of a missed target.
+        return [State("voltage", "V", p.min_voltage_v, p.max_voltage_v, p.initial_voltage_v, p.initial_voltage_v,
+                      ("terminal.current", "terminal.voltage"), self.transition, "capacitor voltage",
+                      energy_j_per_unit=self.capacitance_f() * p.initial_voltage_v,
+                      tolerance=p.voltage_tolerance_v)]
+
+    def mass_kg(self) -> float:
+        return self.parameters.mass_kg * self.scale
