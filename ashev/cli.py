@@ -129,20 +129,35 @@ def _grid_option(values: tuple[str, ...], option: str = "--grid") -> dict[str, i
 @click.option("--grid", "grid", multiple=True, metavar="STATE=N", help="DP grid, e.g. bat.soc=201.")
 @click.option("--points", "points", multiple=True, metavar="CONTROL=N",
               help="Control grid points, e.g. ice.shaft.torque=11 (where a topology has the control).")
-def search_command(space_ref, cycle_name, budget, seed, grid, points) -> None:
-    """Evolutionary search over a design space's genomes (for spaces too large to enumerate)."""
+@click.option("--sizes", default=None, help="Also search these instances' scale factors, e.g. ice,em,gen.")
+@click.option("--size-bounds", default="0.5:2", show_default=True, help="LOW:HIGH of the searched factors.")
+def search_command(space_ref, cycle_name, budget, seed, grid, points, sizes, size_bounds) -> None:
+    """Evolutionary search over a design space's genomes, and optionally sizes (for spaces too
+    large to enumerate)."""
     from .classify import classify, name
     from .cycles import load_cycle
     from .genome import load_space, parse_genome
-    from .search import evolve, genome_evaluator
+    from .search import SizeRange, evolve, genome_evaluator
 
     space = load_space(space_ref)
     load_cycle(cycle_name)  # a bad cycle fails before any work
     controls = _grid_option(points, "--points")
+    size_range = None
+    if sizes:
+        names = tuple(n for n in sizes.split(",") if n)
+        unknown = [n for n in names if n not in space.spec.instances]
+        if unknown:
+            raise InputError(f"{unknown[0]!r} is not an instance of the {space.name!r} space", field="--sizes")
+        (low,), (high,) = _bounds_option(size_bounds, 1)
+        if not 0 < low <= high:
+            raise InputError("bounds must be positive with LOW <= HIGH", field="--size-bounds")
+        size_range = SizeRange(names, low, high)
     evaluate = genome_evaluator(space, cycle_name, grid=_grid_option(grid), controls=controls)
-    result = evolve(space, evaluate, budget=budget, seed=seed)
+    result = evolve(space, evaluate, budget=budget, seed=seed, sizes=size_range)
     partition = parse_genome(space, result.best_genome)
     click.echo(f"best: {result.best_genome}  {classify(space, partition)}  {name(space, partition)}")
+    if result.best_scales:
+        click.echo("sizes: " + ", ".join(f"{k}={v:g}" for k, v in result.best_scales.items()))
     click.echo(f"score: {result.best_score:.3f}")
     click.echo(f"evaluations: {result.evaluations} (generations {result.generations})")
 

@@ -88,6 +88,19 @@ def _multilinear(J_row, D, corners, base, strides, wts):
 
 
 @njit(cache=True, inline="always")
+def _control_value(J_row, index, weight, digits, k, strides, corners, wts):
+    """Interpolated cost-to-go where control ``k`` leads from the grid point ``digits``."""
+    base = 0
+    for d in range(index.shape[0]):
+        j = index[d, digits[d], k]
+        if j < 0:
+            return BIG
+        base += j * strides[d]
+        wts[d] = weight[d, digits[d], k]
+    return _multilinear(J_row, index.shape[0], corners, base, strides, wts)
+
+
+@njit(cache=True, inline="always")
 def _bilinear(J_row, base, stride, w0, w1):
     """The two-state case of :func:`_multilinear`, unrolled."""
     total = 0.0
@@ -148,49 +161,26 @@ def backward_step(J_next, index, weight, n, strides, cost, next_discrete, J_out)
                     digits[d] = (p // strides[d]) % n[d]
                 for k in range(m):
                     gn = next_discrete[g, k]
-                    if gn < 0:
-                        continue
-                    base = 0
-                    ok = True
-                    for d in range(D):
-                        j = index[d, digits[d], k]
-                        if j < 0:
-                            ok = False
-                            break
-                        base += j * strides[d]
-                        wts[d] = weight[d, digits[d], k]
-                    if not ok:
-                        continue
-                    value = cost[k] + _multilinear(J_next[gn], D, corners, base, strides, wts)
-                    if value < best:
-                        best = value
+                    if gn >= 0:
+                        value = cost[k] + _control_value(J_next[gn], index, weight, digits, k, strides, corners, wts)
+                        if value < best:
+                            best = value
             J_out[g, p] = best if best < LIMIT else BIG
 
 
 @njit(cache=True)
 def best_control(J_next, index, weight, strides, cost, next_discrete, g):
-    """Cheapest control from one state (``index``/``weight`` are ``(D, m)``); -1 if none."""
-    D, m = index.shape
-    corners = 1 << D
+    """Cheapest control from one state (``index``/``weight`` are ``(D, 1, m)``); -1 if none."""
+    D = index.shape[0]
+    digits = np.zeros(D, dtype=np.int64)
     wts = np.empty(D)
     best, arg = BIG, -1
-    for k in range(m):
+    for k in range(cost.shape[0]):
         gn = next_discrete[g, k]
-        if gn < 0:
-            continue
-        base = 0
-        ok = True
-        for d in range(D):
-            if index[d, k] < 0:
-                ok = False
-                break
-            base += index[d, k] * strides[d]
-            wts[d] = weight[d, k]
-        if not ok:
-            continue
-        value = cost[k] + _multilinear(J_next[gn], D, corners, base, strides, wts)
-        if value < best:
-            best, arg = value, k
+        if gn >= 0:
+            value = cost[k] + _control_value(J_next[gn], index, weight, digits, k, strides, 1 << D, wts)
+            if value < best:
+                best, arg = value, k
     return best, arg
 
 
@@ -326,7 +316,7 @@ class GridProblem:
                 k = self._last_control(step, nxt, nd[g])
             else:
                 index, weight = self.positions(nxt[:, None, :])
-                _, k = best_control(J[t + 1], index[:, 0, :], weight[:, 0, :], self.strides, step.cost, nd, g)
+                _, k = best_control(J[t + 1], index, weight, self.strides, step.cost, nd, g)
             if k < 0:
                 k = self._fallback(step, nxt, nd[g])
                 missed.append(t)

@@ -90,6 +90,13 @@ class DesignSpace:
     def optional(self) -> list[str]:
         return [name for name in self.ports_of if name not in self.spec.required]
 
+    def index_of(self, column: Column) -> int:
+        """Position of ``column`` in its domain's matrix."""
+        table = self.__dict__.get("_index")
+        if table is None:
+            table = self.__dict__["_index"] = {c: k for cols in self.columns.values() for k, c in enumerate(cols)}
+        return table[column]
+
     def label(self, dotted: str) -> str:
         if dotted in self.spec.labels:
             return self.spec.labels[dotted]
@@ -263,8 +270,8 @@ def violations(space: DesignSpace, partition: Partition) -> list[str]:
             problems.append(f"{space.spec.first} must be on the first node")
     spans = {}
     for name in space.transmissions:
-        spans[name] = {(c.domain, node_of[(c.domain, space.columns[c.domain].index(c))])
-                       for c in space.ports_of[name] if (c.domain, space.columns[c.domain].index(c)) in node_of}
+        spans[name] = {(c.domain, node_of[(c.domain, space.index_of(c))])
+                       for c in space.ports_of[name] if (c.domain, space.index_of(c)) in node_of}
     for a, b in itertools.combinations(sorted(spans), 2):
         if len(spans[a] & spans[b]) >= 2:
             problems.append(f"{a} and {b} share two nodes (a loop)")

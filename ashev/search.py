@@ -1,30 +1,37 @@
-"""Evolutionary search over the genomes of a design space (thesis section 8.3.2, future work).
+"""Evolutionary search over the genomes (and sizes) of a design space (thesis section 8.3.2,
+future work): for spaces too large to enumerate.
 
-For spaces too large to enumerate, a (mu + lambda) evolution strategy walks the valid genomes:
+A surrogate-assisted (mu + lambda) evolution:
 
 * an individual is a canonical genome (a partition of the present instances' ports into
-  nodes, per domain); the first population is drawn at random by construction;
-* mutation moves one port to another node (or a new one), swaps two ports between nodes, or
-  adds or removes an optional instance with all its ports; a mutant that breaks a heuristic
-  rule (:func:`ashev.genome.violations`) is drawn again, so every individual is a valid
-  topology and no evaluation is spent on an invalid one;
-* a child that was already scored is mutated further (up to 20 edits) until it is new, so the
-  search keeps exploring rather than resampling its neighbourhood;
-* selection keeps the best ``mu`` of parents and children (ties by genome, so a seed gives
-  one result);
-* every evaluation is cached by canonical genome: isomorphs and revisits cost nothing, and
-  the budget counts distinct evaluations.
+  nodes, per domain), optionally with scale factors on the sizing mesh (1/8); the first
+  ``initial`` individuals are random genomes by construction, at unit sizes;
+* offspring come from the best ``mu`` individuals: every valid genome one or two edits away
+  (a port moved or swapped, an optional instance added or removed; see :func:`neighbours`),
+  and with sizes every factor one or two mesh steps up or down; plus random genomes at the
+  best sizes so far (``immigrants`` at first, ``TOP_UP`` times as many more each generation,
+  kept until evaluated), so that the search never stops at one region. Every offspring is a
+  valid topology (:func:`ashev.genome.violations`): no evaluation is spent on an invalid one;
+* which offspring is evaluated is decided by a surrogate: a Gaussian process (scikit-learn)
+  on features that do not depend on how nodes are numbered (the optional instances present,
+  the pairs of ports sharing a node, the factors), fitted to the log scores so far (capped at
+  ``CAP`` times the best, so that the failed designs' fail values do not dominate); the
+  offspring of largest expected improvement is evaluated next, one per generation;
+* every evaluation is cached by individual: isomorphs and revisits cost nothing, and the
+  budget counts distinct evaluations. A seed gives one result.
 
-The operators are the substance here and they are specific to partitions with validity rules;
-a general library's loop (DEAP's ``eaMuPlusLambda``) evaluates by generation and cannot stop
-at an evaluation budget, so the loop is ours (about forty lines).
+The loop is ours: a library's evolutionary loop (DEAP's ``eaMuPlusLambda``) evaluates whole
+generations of blind offspring, and here the evaluations are what costs.
 """
 
 from __future__ import annotations
 
+import itertools
 import random
 from dataclasses import dataclass, field
-from typing import Callable
+from typing import Callable, Sequence
+
+import numpy as np
 
 from .genome import DesignSpace, Partition, canonical, genome_string, parse_genome, violations
 
@@ -36,6 +43,7 @@ class SearchResult:
     evaluations: int
     generations: int
     history: list[tuple[int, float]] = field(default_factory=list)  # (evaluations, best score so far)
+    best_scales: dict[str, float] = field(default_factory=dict)
 
 
 def _present(space: DesignSpace, partition: Partition) -> set[str]:
@@ -76,6 +84,62 @@ def mutate(space: DesignSpace, genome: str, rng: random.Random, tries: int = 100
     return genome
 
 
+def neighbours(space: DesignSpace, genome: str) -> list[str]:
+    """Every valid genome one edit away from ``genome``, sorted: a port moved to another node or
+    a new one, two ports of different nodes swapped, an optional instance removed, or added with
+    its ports on any nodes (existing or new)."""
+    base = parse_genome(space, genome)
+    found: set[str] = set()
+
+    def consider(partition: Partition) -> None:
+        partition = canonical(partition)
+        if not violations(space, partition):
+            found.add(genome_string(space, partition))
+
+    def copy() -> Partition:
+        return {d: [list(n) for n in nodes] for d, nodes in base.items()}
+
+    for domain, nodes in base.items():
+        used = [(i, k) for i, n in enumerate(nodes) for k in n]
+        for i, k in used:
+            for j in range(len(nodes) + 1):
+                if j != i:
+                    partition = copy()
+                    partition[domain][i].remove(k)
+                    (partition[domain].append([k]) if j == len(nodes) else partition[domain][j].append(k))
+                    consider(partition)
+        for (i, k), (j, m) in itertools.combinations(used, 2):
+            if i != j:
+                partition = copy()
+                partition[domain][i][partition[domain][i].index(k)] = m
+                partition[domain][j][partition[domain][j].index(m)] = k
+                consider(partition)
+    present = _present(space, base)
+    for name in space.optional:
+        if name in present:
+            partition = copy()
+            for domain, nodes in partition.items():
+                cols = space.columns[domain]
+                partition[domain] = [[k for k in n if cols[k].instance != name] for n in nodes]
+            consider(partition)
+            continue
+        columns = space.ports_of[name]
+        choices = []
+        for column in columns:
+            # An existing node, or one of as many new nodes as the instance has ports.
+            choices.append(range(len(base.get(column.domain, [])) + len(columns)))
+        for targets in itertools.product(*choices):
+            partition = copy()
+            for column, target in zip(columns, targets):
+                nodes = partition.setdefault(column.domain, [])
+                while len(nodes) <= target:
+                    nodes.append([])
+                nodes[target].append(space.columns[column.domain].index(column))
+            consider(partition)
+    found.discard(genome)
+    return sorted(found)
+
+
 def _edit(space: DesignSpace, partition: Partition, rng: random.Random) -> None:
     kind = rng.random()
     present = _present(space, partition)
@@ -114,63 +178,165 @@ def _edit(space: DesignSpace, partition: Partition, rng: random.Random) -> None:
             nodes[j].append(k)
 
 
-def evolve(space: DesignSpace, evaluate: Callable[[str], float], *, budget: int, seed: int = 0,
-           mu: int = 8, lam: int = 16) -> SearchResult:
-    """Minimise ``evaluate(genome)`` over the valid genomes within ``budget`` distinct evaluations."""
+MESH = 0.125  # the sizing mesh (ashev.sizing)
+CAP = 4.0  # scores above CAP x the best so far are fitted as CAP x the best
+LENGTH_SCALE = 2.0  # of the surrogate, in port pairs (squared distance) and half mesh steps
+TOP_UP = 0.1  # random genomes drawn each generation, as a fraction of the first draw
+
+
+@dataclass(frozen=True)
+class SizeRange:
+    """Scale factors searched with the genome: instance names and their common bounds."""
+
+    names: tuple[str, ...]
+    lower: float = 0.5
+    upper: float = 2.0
+
+    def mesh(self) -> np.ndarray:
+        return np.round(np.arange(self.lower, self.upper + MESH / 2, MESH) / MESH) * MESH
+
+
+def features(space: DesignSpace, genome: str, sizes: Sequence[float] = (), names: Sequence[str] = ()) -> np.ndarray:
+    """Isomorph-invariant features: optional instances present, port pairs sharing a node, and
+    the scale factors of present instances (a mesh step counts half a feature unit)."""
+    partition = parse_genome(space, genome)
+    present = _present(space, partition)
+    out = [1.0 if name in present else 0.0 for name in space.optional]
+    for domain in space.domains:
+        node = {k: i for i, n in enumerate(partition.get(domain, [])) for k in n}
+        for a, b in itertools.combinations(range(len(space.columns[domain])), 2):
+            out.append(1.0 if a in node and b in node and node[a] == node[b] else 0.0)
+    out += [0.5 * (f - 1.0) / MESH if name in present else 0.0 for name, f in zip(names, sizes)]
+    return np.array(out)
+
+
+def _fitted_values(values: np.ndarray) -> np.ndarray:
+    """What the surrogate fits: log scores, capped at ``CAP`` times the best. Scores that reach
+    zero or below are shifted first (by the best's distance below zero plus 1 % of the spread)."""
+    low = values.min()
+    offset = low if low > 0 else 0.01 * (values.max() - low) + 1e-12
+    return np.minimum(np.log(values - low + offset), np.log(CAP * offset))
+
+
+def _expected_improvement(X: np.ndarray, y: np.ndarray, C: np.ndarray) -> np.ndarray:
+    """Expected improvement of the candidates ``C`` under a Gaussian process fitted to ``(X, y)``.
+
+    The hyperparameters are fixed, not fitted: unit variance of the normalised values, length
+    scale ``LENGTH_SCALE``, a small nugget. With a few dozen points, maximum-likelihood values
+    wandered: refitted every 5 evaluations, they found the thesis space's enumerated optimum in
+    24 of 30 seeds, the fixed ones in 28 of 30 (``benchmarks/bench_search.py``'s objective and
+    budget).
+    """
+    from scipy.stats import norm
+    from sklearn.gaussian_process import GaussianProcessRegressor
+    from sklearn.gaussian_process.kernels import RBF, ConstantKernel, WhiteKernel
+
+    # On 0/1 features the squared distance is the Hamming distance: the RBF kernel is then
+    # exp(-hamming / (2 l**2)), the usual kernel on binary strings.
+    kernel = ConstantKernel(1.0, "fixed") * RBF(LENGTH_SCALE, "fixed") + WhiteKernel(1e-4, "fixed")
+    model = GaussianProcessRegressor(kernel, normalize_y=True, optimizer=None).fit(X, y)
+    mean, sd = model.predict(C, return_std=True)
+    sd = np.maximum(sd, 1e-12)
+    z = (y.min() - mean) / sd
+    return (y.min() - mean) * norm.cdf(z) + sd * norm.pdf(z)
+
+
+def evolve(space: DesignSpace, evaluate: Callable[..., float], *, budget: int, seed: int = 0, mu: int = 8,
+           initial: int = 10, immigrants: int = 1000, sizes: SizeRange | None = None,
+           surrogate: bool = True) -> SearchResult:
+    """Minimise ``evaluate(genome)`` (with ``sizes``: ``evaluate(genome, scales)``) over the valid
+    genomes within ``budget`` distinct evaluations. ``surrogate=False`` picks offspring at random
+    (the plain evolution, for comparison)."""
     rng = random.Random(seed)
-    scores: dict[str, float] = {}
+    names = sizes.names if sizes else ()
+    scores: dict[tuple[str, tuple[float, ...]], float] = {}
+    cache: dict[tuple[str, tuple[float, ...]], np.ndarray] = {}
     history: list[tuple[int, float]] = []
+    neighbourhood: dict[str, list[str]] = {}
+    adjacent: dict[str, list[str]] = {}
 
-    def score(genome: str) -> float:
-        if genome not in scores:
-            scores[genome] = float(evaluate(genome))
-            best = min(scores.values())
-            history.append((len(scores), best))
-        return scores[genome]
+    def one(genome: str) -> list[str]:
+        if genome not in adjacent:
+            adjacent[genome] = neighbours(space, genome)
+        return adjacent[genome]
 
-    population: list[str] = []
-    for _ in range(10 * mu):
-        if len(population) >= mu or len(scores) >= budget:
+    def key(genome: str, factors: Sequence[float]) -> tuple[str, tuple[float, ...]]:
+        if not names:
+            return genome, ()
+        present = _present(space, parse_genome(space, genome))
+        return genome, tuple(float(f) if n in present else 1.0 for n, f in zip(names, factors))
+
+    def score(individual) -> None:
+        genome, factors = individual
+        value = evaluate(genome, dict(zip(names, factors))) if sizes else evaluate(genome)
+        scores[individual] = float(value)
+        history.append((len(scores), min(scores.values())))
+
+    def near(genome: str) -> list[str]:
+        if genome not in neighbourhood:
+            first = one(genome)
+            neighbourhood[genome] = sorted(set(first).union(*(one(g) for g in first)) - {genome})
+        return neighbourhood[genome]
+
+    strangers: set[str] = set()  # random genomes drawn so far
+
+    def offspring() -> list:
+        parents = sorted(scores, key=lambda i: (scores[i], i))[:mu]
+        sizes_now = parents[0][1]  # immigrants come at the best sizes so far
+        for _ in range(immigrants if generations == 0 else max(1, int(TOP_UP * immigrants))):
+            strangers.add(random_genome(space, rng))
+        pool = {key(g, sizes_now) for g in strangers}
+        for genome, factors in parents:
+            pool.update(key(g, factors) for g in near(genome))
+            for j, step in itertools.product(range(len(names)), (-2, -1, 1, 2)):
+                moved = list(factors)
+                moved[j] = round((moved[j] + step * MESH) / MESH) * MESH
+                if sizes.lower - 1e-9 <= moved[j] <= sizes.upper + 1e-9:
+                    pool.add(key(genome, moved))
+        return sorted(i for i in pool if i not in scores)
+
+    def features_of(individual) -> np.ndarray:
+        if individual not in cache:
+            cache[individual] = features(space, individual[0], individual[1], names)
+        return cache[individual]
+
+    for _ in range(100 * initial):
+        if len(scores) >= min(initial, budget):
             break
-        genome = random_genome(space, rng)
-        if genome not in population:
-            score(genome)
-            population.append(genome)
+        individual = key(random_genome(space, rng), [1.0] * len(names))
+        if individual not in scores:
+            score(individual)
     generations = 0
-    stalled = 0
-    while len(scores) < budget and stalled < 50:
+    while len(scores) < budget:
+        candidates = offspring()
+        if not candidates:
+            break
         generations += 1
-        before = len(scores)
-        children = []
-        for _ in range(lam):
-            if len(scores) >= budget:
-                break
-            # Tournament of two for each parent: the better of two random members.
-            a, b = rng.sample(population, 2) if len(population) > 1 else (population[0], population[0])
-            parent = min((a, b), key=lambda g: (scores[g], g))
-            child = mutate(space, parent, rng)
-            for _ in range(20):  # a child already scored is mutated further: every child explores
-                if child not in scores:
-                    break
-                child = mutate(space, child, rng)
-            score(child)
-            children.append(child)
-        pool = sorted(set(population) | set(children), key=lambda g: (scores[g], g))
-        population = pool[:mu]
-        stalled = stalled + 1 if len(scores) == before else 0
-    best = min(scores, key=lambda g: (scores[g], g))
-    return SearchResult(best, scores[best], len(scores), generations, history)
+        if surrogate:
+            evaluated = sorted(scores)
+            y = _fitted_values(np.array([scores[i] for i in evaluated]))
+            gain = _expected_improvement(np.array([features_of(i) for i in evaluated]), y,
+                                         np.array([features_of(i) for i in candidates]))
+            score(candidates[int(np.argmax(gain))])
+        else:
+            score(rng.choice(candidates))
+    best = min(scores, key=lambda i: (scores[i], i))
+    return SearchResult(best[0], scores[best], len(scores), generations, history,
+                        dict(zip(names, best[1])))
 
 
 def genome_evaluator(space: DesignSpace, cycle: str, *, grid=None, controls=None, scales=None):
-    """``evaluate(genome)``: the Table 6.1 score of a genome on a cycle (as a screening stage)."""
+    """``evaluate(genome, scales=None)``: the Table 6.1 score of a genome on a cycle (as a
+    screening stage), at ``scales`` (instance -> factor; absent instances ignored)."""
     from .screen import StageSpec, evaluate_point, stage_task
     from .genome import topology_dict
 
     stage = StageSpec(name="search", cycle=cycle, grid=dict(grid or {}), controls=dict(controls or {}))
 
-    def evaluate(genome: str) -> float:
-        task = stage_task(topology_dict(space, genome), dict(scales or {}), stage, f"search:{genome}")
+    def evaluate(genome: str, at: dict[str, float] | None = None) -> float:
+        topology = topology_dict(space, genome)
+        factors = {k: v for k, v in {**(scales or {}), **(at or {})}.items() if k in topology["instances"]}
+        task = stage_task(topology, factors, stage, f"search:{genome}")
         return evaluate_point(task)["score"]
 
     return evaluate

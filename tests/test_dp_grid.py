@@ -16,7 +16,7 @@ WEIGHT = {"a.x": 1e3, "b.x": 1e3}  # fuel per unit of final miss: a window miss 
 
 
 def enumerate_two(table, combos, moves, x0, tol, lower=0.0, upper=1.0, gear0=None):
-    """Cheapest sequence of combinations ending with both states within ``tol`` of ``x0``."""
+    """Cheapest sequence of combinations ending with every state within ``tol`` of ``x0``."""
     best = np.inf
     for sequence in itertools.product(range(len(combos)), repeat=table.steps):
         x, g, total = list(x0), gear0, 0.0
@@ -69,6 +69,24 @@ def test_two_states_and_a_gear_equal_enumeration():
     assert solution.cost == pytest.approx(best, abs=1e-12)
     gears = solution.states["g.gear"]
     assert gears[0] == 0 and np.all(np.abs(np.diff(gears)) <= 1)
+
+
+def test_three_states_on_grid_equal_enumeration():
+    # Three states take the general (not the two-state) interpolation path.
+    rng = np.random.default_rng(13)
+    a, b, c = Storage("a"), Storage("b", initial=0.3, target=0.3), Storage("c", initial=0.7, target=0.7)
+    inputs = {("a.x", "a.u"): [-1, 1], ("b.x", "b.u"): [-1, 0, 1], ("c.x", "c.u"): [0, 1, -1]}
+    table, combos = make_table([a, b, c], rng, 4, inputs)
+    solution = solve(table, DPOptions(grid={"a.x": 11, "b.x": 11, "c.x": 11}, tolerance=1e-9,
+                                      terminal_weight={**WEIGHT, "c.x": 1e3}))
+
+    def moves(x, g, combo):
+        return [round((v + u * 0.1) / 0.1) * 0.1 for v, u in zip(x, combo)], g, True
+
+    best = enumerate_two(table, combos, moves, [0.5, 0.3, 0.7], 1e-9)
+    assert np.isfinite(best)
+    assert solution.status == "ok"
+    assert solution.cost == pytest.approx(best, abs=1e-12)
 
 
 def test_off_grid_two_state_forward_cost_is_close_to_the_enumerated_optimum():
