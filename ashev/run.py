@@ -200,6 +200,22 @@ def _tolerance(raw, topology: Topology) -> tuple[float, dict[str, float]]:
     return (out.pop(None), {}) if None in out else (default, out)
 
 
+def _check_state_names(topology: Topology, grid: Mapping[str, int] | None) -> None:
+    """Every state named in the ``dp:`` settings (or ``--grid``) is a continuous state of the model."""
+    states = {c.dotted(s.name) for c in topology.instances.values() for s in c.states() if not s.discrete}
+    known = ", ".join(sorted(states)) or "none"
+    _, raw = _settings(topology)
+    for section in ("grid", "tolerance", "initial", "target"):
+        values = raw.get(section)
+        for name in values if isinstance(values, Mapping) else ():
+            if name not in states:
+                raise InputError(f"unknown continuous state {name!r} (states of this model: {known})",
+                                 file=topology.source, field=f"dp.{section}.{name}")
+    for name in grid or {}:
+        if name not in states:
+            raise InputError(f"unknown continuous state {name!r} (states of this model: {known})", field="--grid")
+
+
 def apply_accessory_load(topology: Topology, watts: float) -> None:
     """Put a constant power load on the electrical bus (the one node with a fixed voltage)."""
     buses = [n for n in topology.nodes.get("electrical", []) if n.across_value is not None]
@@ -248,6 +264,7 @@ def run(
         return RunResult(**base, status=NO_SOLUTION, score=fail_value, timing_s=time.perf_counter() - start,
                          message="no valid set of drivers: the topology cannot be solved", timings=timings, model=model)
 
+    _check_state_names(topology, grid)
     t = time.perf_counter()
     grids = grid_settings(topology.spec.controls if topology.spec else {}, model, file=topology.source,
                           skip_unknown=skip_unknown_controls)

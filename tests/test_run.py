@@ -7,9 +7,11 @@ import json
 
 import numpy as np
 import pytest
+import yaml
 
 import ashev
 from ashev.cli import main
+from ashev.errors import InputError
 from ashev.run import MISSING_ENTRIES, NO_SOLUTION, PASS, run, state_penalty_weights
 from ashev.strategies import controls_from_combinations, thermostat, write_controls
 
@@ -149,3 +151,14 @@ def test_settings_from_the_topology_file(write_yaml):
     bad = write_yaml(text + "dp:\n  grids: 3\n", name="bad.yaml")
     with pytest.raises(ashev.InputError, match="dp"):
         run(bad)
+
+
+def test_dp_settings_naming_an_unknown_state_name_the_file_and_field(tmp_path):
+    spec = ashev.load_topology("parallel").spec.model_dump()
+    spec["dp"] = {"tolerance": {"bat.sco": 0.002}}
+    path = tmp_path / "bad_state.yaml"
+    path.write_text(yaml.safe_dump({**spec, "name": "bad_state"}))
+    with pytest.raises(InputError) as error:
+        run(str(path), "hwfet_start")
+    assert error.value.file == str(path) and error.value.field == "dp.tolerance.bat.sco"
+    assert "bat.soc" in error.value.message  # the states the model has
