@@ -171,6 +171,19 @@ def prepare_steps(table: LookupTable, cont, disc: StateSpec | None) -> list[Step
     return steps
 
 
+def next_discrete(disc: StateSpec | None, values: np.ndarray, dt: float, step: Step) -> np.ndarray:
+    """Index of the next discrete state for every (discrete state, control), -1 if not allowed."""
+    if disc is None:
+        return np.zeros((1, step.combos.size), dtype=np.int64)
+    g = values[:, None]
+    inputs = [a[None, :] for a in step.discrete_inputs]
+    nxt = np.broadcast_to(np.asarray(disc.transition(g, dt, *inputs), dtype=float), (g.shape[0], step.combos.size))
+    index = np.full(nxt.shape, -1, dtype=np.int64)
+    ok = np.isfinite(nxt)
+    index[ok] = np.searchsorted(values, nxt[ok])
+    return index
+
+
 class Problem:
     """A dynamic programme built from a lookup table."""
 
@@ -203,17 +216,7 @@ class Problem:
         return np.broadcast_to(nxt, (x.size, step.combos.size))
 
     def next_discrete(self, step: Step) -> np.ndarray:
-        """Index of the next discrete state for every (discrete state, control), -1 if not allowed."""
-        if self.disc is None:
-            return np.zeros((1, step.combos.size), dtype=np.int64)
-        g = self.discrete_values[:, None]
-        inputs = [a[None, :] for a in step.discrete_inputs]
-        nxt = np.asarray(self.disc.transition(g, self.dt, *inputs), dtype=float)
-        nxt = np.broadcast_to(nxt, (g.shape[0], step.combos.size))
-        index = np.full(nxt.shape, -1, dtype=np.int64)
-        ok = np.isfinite(nxt)
-        index[ok] = np.searchsorted(self.discrete_values, nxt[ok])
-        return index
+        return next_discrete(self.disc, self.discrete_values, self.dt, step)
 
     # -- terminal condition -----------------------------------------------------------------
     def open_bounds(self, J: np.ndarray) -> np.ndarray:

@@ -25,7 +25,7 @@ import numpy as np
 from numba import njit, prange
 
 from . import dp_kernel
-from .dp import DPOptions, DPSolution, StateSpec, Step, prepare_steps
+from .dp import DPOptions, DPSolution, StateSpec, Step, next_discrete, prepare_steps
 from .errors import InputError
 
 BIG = dp_kernel.BIG
@@ -198,6 +198,7 @@ class GridProblem:
             self.grids.append(np.linspace(spec.state.lower, spec.state.upper, points))
         self.n = np.array([g.size for g in self.grids], dtype=np.int64)
         self.x0 = np.array([g[0] for g in self.grids])
+        self.upper = np.array([g[-1] for g in self.grids])
         self.h = np.array([g[1] - g[0] for g in self.grids])
         self.strides = np.array([int(np.prod(self.n[d + 1:])) for d in range(len(conts))], dtype=np.int64)
         self.discrete_values = np.asarray(disc.state.choices) if disc else np.zeros(1)
@@ -219,16 +220,7 @@ class GridProblem:
         return out
 
     def next_discrete(self, step: Step) -> np.ndarray:
-        if self.disc is None:
-            return np.zeros((1, step.combos.size), dtype=np.int64)
-        g = self.discrete_values[:, None]
-        inputs = [a[None, :] for a in step.discrete_inputs]
-        nxt = np.broadcast_to(np.asarray(self.disc.transition(g, self.dt, *inputs), dtype=float),
-                              (g.shape[0], step.combos.size))
-        index = np.full(nxt.shape, -1, dtype=np.int64)
-        ok = np.isfinite(nxt)
-        index[ok] = np.searchsorted(self.discrete_values, nxt[ok])
-        return index
+        return next_discrete(self.disc, self.discrete_values, self.dt, step)
 
     def positions(self, nxt: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         index = np.full(nxt.shape, -1, dtype=np.int64)
@@ -267,7 +259,6 @@ class GridProblem:
         start = time.perf_counter()
         J = np.empty((T + 1, G, N))
         J[T] = self.terminal(free_end)
-        self.free_end = free_end
         iterator = range(T - 1, -1, -1)
         if self.options.progress:
             from tqdm import tqdm
@@ -279,24 +270,19 @@ class GridProblem:
             backward_step(J[t + 1], index, weight, self.n, self.strides, step.cost, self.next_discrete(step), J[t])
         backward_s = time.perf_counter() - start
         start = time.perf_counter()
-        solution = self.forward(J)
+        solution = self.forward(J, free_end)
         solution.backward_s = backward_s
         solution.forward_s = time.perf_counter() - start
         return solution
 
-    def _value_at(self, J_row_set, x: np.ndarray, g: int) -> float:
+    def _value_at(self, J0, x: np.ndarray, g: int) -> float:
         """Interpolated cost-to-go of the state vector ``x`` in discrete state ``g``."""
-        pos = (x - self.x0) / self.h
-        if np.any(~(pos >= -SNAP)) or np.any(pos > self.n - 1 + SNAP):
-            return BIG
-        pos = np.clip(pos, 0, self.n - 1)
-        index = np.minimum(pos.astype(np.int64), self.n - 2)
-        w = pos - index
-        w = np.where(w < SNAP, 0.0, np.where(w > 1 - SNAP, 1.0, w))
-        return float(_multilinear(J_row_set[g], len(self.conts), 1 << len(self.conts),
-                                  int(index @ self.strides), self.strides, w))
+        D = len(self.conts)
+        index, weight = self.positions(x.reshape(D, 1, 1))
+        return float(_control_value(J0[g], index, weight, np.zeros(D, dtype=np.int64), 0, self.strides, 1 << D,
+                                    np.empty(D)))
 
-    def forward(self, J) -> DPSolution:
+    def forward(self, J, free_end: bool = False) -> DPSolution:
         T = len(self.steps)
         x = np.array([float(spec.initial) for spec in self.conts])
         candidates = range(self.discrete_values.size)
@@ -313,7 +299,7 @@ class GridProblem:
             nd = self.next_discrete(step)
             nxt = self.next_states(step, [np.array([v]) for v in x])[:, 0, :]  # (D, m)
             if t == T - 1:
-                k = self._last_control(step, nxt, nd[g])
+                k = self._last_control(step, nxt, nd[g], free_end)
             else:
                 index, weight = self.positions(nxt[:, None, :])
                 _, k = best_control(J[t + 1], index, weight, self.strides, step.cost, nd, g)
@@ -324,7 +310,7 @@ class GridProblem:
                     break
             combos[t] = step.combos[k]
             stage[t] = step.cost[k]
-            x = np.clip(nxt[:, k], self.x0, self.x0 + (self.n - 1) * self.h)
+            x = np.clip(nxt[:, k], self.x0, self.upper)
             g = int(nd[g, k])
             xs[:, t + 1], gs[t + 1] = x, self.discrete_values[g]
         states = {spec.name: xs[d] for d, spec in enumerate(self.conts)}
@@ -339,23 +325,25 @@ class GridProblem:
             status = "ok"
         return DPSolution(status, float(stage.sum()), combos, states, stage, float(to_go), 0.0, 0.0, missed)
 
-    def _last_control(self, step, nxt: np.ndarray, nd_row: np.ndarray) -> int:
+    def _admissible(self, nxt: np.ndarray, nd_row: np.ndarray) -> np.ndarray:
+        """Controls whose next states are finite and on the grids, to an allowed discrete state."""
+        tol = 1e-12
+        inside = np.isfinite(nxt) & (nxt >= self.x0[:, None] - tol) & (nxt <= self.upper[:, None] + tol)
+        return np.all(inside, axis=0) & (nd_row >= 0)
+
+    def _last_control(self, step, nxt: np.ndarray, nd_row: np.ndarray, free_end: bool) -> int:
         """The last step, priced with the exact terminal cost rather than its interpolation."""
-        upper = (self.x0 + (self.n - 1) * self.h)[:, None]
-        ok = np.all(np.isfinite(nxt) & (nxt >= self.x0[:, None] - 1e-12) & (nxt <= upper + 1e-12), axis=0)
-        ok &= nd_row >= 0
+        ok = self._admissible(nxt, nd_row)
         if self.disc is not None and self.disc.target is not None:
             ok &= self.discrete_values[np.maximum(nd_row, 0)] == self.disc.target
         if not ok.any():
             return -1
-        final = self.terminal_cost(list(np.where(ok, nxt, 0.0)), self.free_end)
+        final = self.terminal_cost(list(np.where(ok, nxt, 0.0)), free_end)
         return int(np.argmin(np.where(ok, step.cost + final, BIG)))
 
     def _fallback(self, step, nxt: np.ndarray, nd_row: np.ndarray) -> int:
         """Where no control reaches a feasible continuation: the cheapest that stays in bounds."""
-        upper = (self.x0 + (self.n - 1) * self.h)[:, None]
-        ok = np.all(np.isfinite(nxt) & (nxt >= self.x0[:, None] - 1e-12) & (nxt <= upper + 1e-12), axis=0)
-        ok &= nd_row >= 0
+        ok = self._admissible(nxt, nd_row)
         if not ok.any():
             return -1
         return int(np.argmin(np.where(ok, step.cost, BIG)))

@@ -168,12 +168,13 @@ def dp_options(topology: Topology, grid: Mapping[str, int] | None = None, **over
     if unknown:
         raise InputError(f"unknown DP setting {sorted(unknown)[0]!r} (known: {', '.join(sorted(allowed))})",
                          file=topology.source, field="dp")
+    tolerance, tolerances = _tolerance(raw.get("tolerance"), topology)
     options = dynamic_programme.DPOptions(
         grid={**raw.get("grid", {}), **(grid or {})},
         initial=dict(raw.get("initial", {})),
         target=dict(raw.get("target", {})),
-        tolerance=_tolerance(raw.get("tolerance"), topology)[0],
-        tolerances=_tolerance(raw.get("tolerance"), topology)[1],
+        tolerance=tolerance,
+        tolerances=tolerances,
         variant=raw.get("variant"),
     )
     for key, value in overrides.items():

@@ -192,9 +192,6 @@ class SizeRange:
     lower: float = 0.5
     upper: float = 2.0
 
-    def mesh(self) -> np.ndarray:
-        return np.round(np.arange(self.lower, self.upper + MESH / 2, MESH) / MESH) * MESH
-
 
 def features(space: DesignSpace, genome: str, sizes: Sequence[float] = (), names: Sequence[str] = ()) -> np.ndarray:
     """Isomorph-invariant features: optional instances present, port pairs sharing a node, and
@@ -260,11 +257,15 @@ def evolve(space: DesignSpace, evaluate: Callable[..., float], *, budget: int, s
             adjacent[genome] = neighbours(space, genome)
         return adjacent[genome]
 
+    present: dict[str, set[str]] = {}
+
     def key(genome: str, factors: Sequence[float]) -> tuple[str, tuple[float, ...]]:
+        """The individual: the factors of instances absent from the genome do not count."""
         if not names:
             return genome, ()
-        present = _present(space, parse_genome(space, genome))
-        return genome, tuple(float(f) if n in present else 1.0 for n, f in zip(names, factors))
+        if genome not in present:
+            present[genome] = _present(space, parse_genome(space, genome))
+        return genome, tuple(float(f) if n in present[genome] else 1.0 for n, f in zip(names, factors))
 
     def score(individual) -> None:
         genome, factors = individual
@@ -326,8 +327,9 @@ def evolve(space: DesignSpace, evaluate: Callable[..., float], *, budget: int, s
 
 
 def genome_evaluator(space: DesignSpace, cycle: str, *, grid=None, controls=None, scales=None):
-    """``evaluate(genome, scales=None)``: the Table 6.1 score of a genome on a cycle (as a
-    screening stage), at ``scales`` (instance -> factor; absent instances ignored)."""
+    """``evaluate(genome, at=None)``: the Table 6.1 score of a genome on a cycle (as a screening
+    stage), at the factors ``scales`` updated by ``at`` (instance -> factor; absent instances
+    ignored)."""
     from .screen import StageSpec, evaluate_point, stage_task
     from .genome import topology_dict
 

@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import argparse
 import time
+from dataclasses import replace
 
 import numpy as np
 
@@ -162,8 +163,8 @@ def two_state(soc_points: int, voltage_points: int) -> None:
     table = build_table(model, load_cycle("udds"), grid_settings(topology.spec.controls, model))
     options = DPOptions(grid={"bat.soc": soc_points, "cap.voltage": voltage_points},
                         terminal_weight=state_penalty_weights(model))
-    GridProblem(table, options.__class__(**{**options.__dict__, "grid": {"bat.soc": 5, "cap.voltage": 3}}),
-                *dp_module.all_state_specs(table, options)).solve()  # compile
+    coarse = replace(options, grid={"bat.soc": 5, "cap.voltage": 3})
+    GridProblem(table, coarse, *dp_module.all_state_specs(table, coarse)).solve()  # compile
     start = time.perf_counter()
     problem = GridProblem(table, options, *dp_module.all_state_specs(table, options))
     prepare = time.perf_counter() - start
