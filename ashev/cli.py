@@ -219,7 +219,7 @@ def _topology_argument(topology, genome, space_ref):
 
 
 def _memory_option(command):
-    """``--max-memory``: the most one lookup table or DP may take (default 4 GB; ASHEV_MAX_MEMORY)."""
+    """``--max-memory``: the most one lookup table or DP may take (default 2 GB; ASHEV_MAX_MEMORY)."""
 
     def apply(ctx, param, value):
         from .table import set_memory_limit
@@ -228,7 +228,7 @@ def _memory_option(command):
         return value
 
     return click.option("--max-memory", default=None, expose_value=False, callback=apply, is_eager=True,
-                        help="Most memory one lookup table or DP may take, e.g. 8GB (default 4GB; ASHEV_MAX_MEMORY).")(command)
+                        help="Most memory one lookup table or DP may take, e.g. 8GB (default 2GB; ASHEV_MAX_MEMORY).")(command)
 
 
 @cli.command("run")

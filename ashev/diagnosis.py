@@ -34,8 +34,6 @@ from typing import Any, Iterable, Sequence
 
 import numpy as np
 
-from .table import redundant_combinations
-
 NOT_FINITE = "not finite"
 BLOCK_ENTRIES = 1 << 18  # entries (steps x combinations) evaluated at once, as the table does
 
@@ -92,9 +90,8 @@ def _finite_margin(value: float) -> float | None:
     return float(value) if np.isfinite(value) else None
 
 
-def _diagnose_one(table, step: int, checks, margins, failed, first, redundant=None) -> dict[str, Any]:
-    """One step's record from its ``(combinations, checks)`` arrays; ``redundant`` marks the
-    combinations the table does not evaluate (repeats of another), never counted feasible."""
+def _diagnose_one(table, step: int, checks, margins, failed, first) -> dict[str, Any]:
+    """One step's record from its ``(combinations, checks)`` arrays."""
     model = table.model
     variables = list(model.variables)
     nonfinite = first >= 0
@@ -124,7 +121,7 @@ def _diagnose_one(table, step: int, checks, margins, failed, first, redundant=No
         "step": int(step),
         "time_s": float(np.asarray(table.cycle.time_s)[step]),
         "combinations": int(n_comb),
-        "feasible": int(((count == 0) & ~redundant).sum()) if redundant is not None else int((count == 0).sum()),
+        "feasible": int((count == 0).sum()),
         "binding": ordered,
         "closest": None,
     }
@@ -175,8 +172,7 @@ def diagnose_steps(table, steps: Iterable[int], *, limit: int = 5) -> list[dict[
         if not 0 <= s < table.steps:
             raise ValueError(f"step {s} is outside the table (0..{table.steps - 1})")
     checks, margins, failed, first = evaluate_checks(table, chosen)
-    redundant = redundant_combinations(table.model, list(table.controls), table.specs, table.combinations)
-    return [_diagnose_one(table, s, checks, margins[i], failed[i], first[i], redundant) for i, s in enumerate(chosen)]
+    return [_diagnose_one(table, s, checks, margins[i], failed[i], first[i]) for i, s in enumerate(chosen)]
 
 
 def _name(entry: dict[str, Any]) -> str:

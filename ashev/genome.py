@@ -85,6 +85,7 @@ class DesignSpace:
     transmissions: set[str] = field(default_factory=set)
     ports_of: dict[str, list[Column]] = field(default_factory=dict)
     joined: dict[str, str] = field(default_factory=dict)  # instance -> its group of fixed-node-joined instances
+    components: dict[str, Any] = field(default_factory=dict)  # instance -> its Component (declarations)
 
     def owner(self, instance: str) -> str:
         """The instance, or the group the fixed nodes join it into, for the loop rules."""
@@ -193,7 +194,7 @@ def space_from_dict(data: Any, *, source: str | None = None, registry: Registry 
     return DesignSpace(
         name=spec.name or (Path(source).stem if source else "space"), spec=spec, source=source,
         domains=domains, nodes={d: spec.domains[d].nodes for d in domains}, columns=columns,
-        transmissions=transmissions, ports_of=ports_of, joined=joined,
+        transmissions=transmissions, ports_of=ports_of, joined=joined, components=components,
     )
 
 

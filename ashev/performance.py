@@ -23,7 +23,7 @@ import numpy as np
 
 from .cycles import Cycle
 from .dp import DPOptions, Problem
-from .table import build_table, combination_count, control_specs_on, topology_grid_settings
+from .table import build_table, control_specs_on, table_width, topology_grid_settings
 
 PROBE_DT_S = 0.1  # short enough that the speed is all but constant over a probe
 PROBE_TABLE_ENTRIES = 4_000_000  # steps x combinations per lookup table of probes (about 200 MB)
@@ -47,7 +47,7 @@ def _probe(model, speeds: np.ndarray, accelerations: np.ndarray, grades: np.ndar
     if np.any(ends < 0):
         raise ValueError("a probe would end below standstill")
     grids = topology_grid_settings(model) if grids is None else grids  # the grids its runs use
-    chunk = max(1, PROBE_TABLE_ENTRIES // (2 * combination_count(control_specs_on(model, grids))))  # probes per table: bounded memory
+    chunk = max(1, PROBE_TABLE_ENTRIES // (2 * table_width(model, control_specs_on(model, grids))))  # probes per table: bounded memory
     ok = np.zeros(starts.size, dtype=bool)
     flat_grades = grades.ravel()
     for first in range(0, starts.size, chunk):

@@ -250,4 +250,4 @@ def _best_plots(plan: str, record: dict | None, entry: dict, directory) -> list:
         return []
     space, stage = settings
     topology = stage_topology(space, best["genome"], best["scales"], stage)
-    return write_plots(run(topology, stage.cycle, grid=stage.grid or None, skip_unknown_controls=True), directory)
+    return write_plots(run(topology, stage.cycle, grid=stage.grid or None, skip_unknown=True), directory)

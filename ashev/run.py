@@ -36,8 +36,8 @@ from .cycles import Cycle, load_cycle
 from .component import InputModel
 from .errors import InputError
 from .model import OK, Model
-from .table import (LookupTable, build_table, check_memory, combination_count, control_specs_on, exogenous_values,
-                    topology_grid_settings)
+from .table import (LookupTable, build_table, check_memory, control_specs_on, exogenous_values,
+                    table_width, topology_grid_settings)
 from .topology import Topology, load_topology
 from .yamlio import validated, validation_error
 
@@ -223,7 +223,7 @@ def dp_options(topology: Topology, grid: Mapping[str, int] | None = None, **over
     variant is one that some state offers."""
     _, raw = _settings(topology)
     settings = validated(raw, DPSettings, file=topology.source, what="the 'dp' section", prefix="dp")
-    states = {c.dotted(s.name): s for c in topology.instances.values() for s in c.states() if not s.discrete}
+    states = state_declarations(topology)
     for section in ("initial", "target"):
         for name, value in getattr(settings, section).items():
             state = states.get(name)
@@ -267,15 +267,20 @@ def _check_dp_memory(model: Model, steps: int, grids, options, source) -> None:
         for state in component.states():
             if not state.discrete:
                 points *= options.grid.get(component.dotted(state.name), options.default_points)
-    combinations = combination_count(control_specs_on(model, grids))
+    combinations = table_width(model, control_specs_on(model, grids))
     estimate = steps * points * 12 + combinations * points * 16
     check_memory(estimate, f"the dynamic programme ({points:,.0f} state points x {combinations:,} control "
                  f"combinations)", "use fewer state points (--grid, dp.grid)", file=source)
 
 
+def state_declarations(topology: Topology) -> dict[str, Any]:
+    """The continuous states of a topology's components, by dotted name."""
+    return {c.dotted(s.name): s for c in topology.instances.values() for s in c.states() if not s.discrete}
+
+
 def _check_state_names(topology: Topology, grid: Mapping[str, int] | None) -> None:
     """Every state named in the ``dp:`` settings (or ``--grid``) is a continuous state of the model."""
-    states = {c.dotted(s.name) for c in topology.instances.values() for s in c.states() if not s.discrete}
+    states = state_declarations(topology)
     known = ", ".join(sorted(states)) or "none"
     _, raw = _settings(topology)
     for section in ("grid", "tolerance", "initial", "target"):
@@ -310,9 +315,12 @@ def run(
     variant: str | None = None,
     progress: bool = False,
     fail_value: float = FAIL_VALUE,
-    skip_unknown_controls: bool = False,
+    skip_unknown: bool = False,
 ) -> RunResult:
     """Optimal energy management of a topology over a cycle (or a replayed control sequence).
+
+    ``skip_unknown`` ignores the ``grid`` and ``controls:`` settings of states and controls this
+    model lacks (a screening stage sets them for every topology of a space).
 
     Examples
     --------
@@ -326,6 +334,8 @@ def run(
         topology = load_topology(topology)
     if accessory_w:
         apply_accessory_load(topology, accessory_w)
+    if skip_unknown and grid:
+        grid = {name: points for name, points in grid.items() if name in state_declarations(topology)}
     cyc = resolve_cycle(topology, cycle)
     options = dp_options(topology, grid, variant=variant, progress=progress)
 
@@ -339,7 +349,7 @@ def run(
 
     _check_state_names(topology, grid)
     t = time.perf_counter()
-    grids = topology_grid_settings(model, skip_unknown=skip_unknown_controls)
+    grids = topology_grid_settings(model, skip_unknown=skip_unknown)
     _check_dp_memory(model, cyc.steps, grids, options, topology.source)  # before the table: no work lost
     table = build_table(model, cyc, grids)
     timings["table"] = time.perf_counter() - t

@@ -18,36 +18,46 @@ import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 from tqdm import tqdm
 
+from .component import InputModel
 from .errors import InputError
+from .run import StateGrid
 from .sizing import PatternSearch, SizingSpec
+from .table import control_setting
 from .topology import RequirementsSpec
 from .yamlio import read_yaml, validated
 
 
-class StageSpec(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+PositiveFinite = Annotated[float, Field(gt=0)]
 
+
+class StageSpec(InputModel):
     name: str
     cycle: str
     vars: list[str] = []
-    bounds: tuple[float, float] = (0.5, 2.0)
-    tolerance: float = Field(0.1, gt=0)
-    max_iterations: int = Field(100, ge=1)
-    initial_step: float = Field(0.5, gt=0)
+    bounds: tuple[PositiveFinite, PositiveFinite] = (0.5, 2.0)
+    tolerance: PositiveFinite = 0.1
+    max_iterations: Annotated[int, Field(ge=1)] = 100
+    initial_step: PositiveFinite = 0.5
     complete_poll: bool = False
-    grid: dict[str, int] = {}
+    grid: StateGrid = {}
     controls: dict[str, Any] = {}
-    terminal_tolerance: float | None = None
-    keep: str = "feasible"  # feasible | best | all
-    best: int | None = Field(None, ge=1)
+    terminal_tolerance: Annotated[float, Field(ge=0)] | None = None
+    keep: Literal["feasible", "best", "all"] = "feasible"
+    best: Annotated[int, Field(ge=1)] | None = None
     # Performance each design must reach in this stage (ashev.performance); a miss is the status
     # requirement_not_met, which a feasible or best stage does not keep.
     requirements: RequirementsSpec | None = None
+
+    @model_validator(mode="after")
+    def _ordered_bounds(self):
+        if self.bounds[0] > self.bounds[1]:
+            raise ValueError("bounds need lower <= upper")
+        return self
 
 
 class PlanSpec(BaseModel):
@@ -100,8 +110,7 @@ def load_plan(path: str | Path) -> Plan:
             if var not in names:
                 raise InputError(f"unknown variable {var!r} (instances of the space: {', '.join(sorted(names))})",
                                  file=path, field=f"{where}.vars")
-        if stage.keep not in ("feasible", "best", "all"):
-            raise InputError("keep is one of feasible, best, all", file=path, field=f"{where}.keep")
+        _check_stage_grids(stage, space, path, where)
         if stage.keep == "best" and stage.best is None:
             raise InputError("keep: best needs 'best: N'", file=path, field=f"{where}.best")
     genomes = spec.genomes if spec.genomes is not None else list(enumerate_genomes(space))
@@ -124,6 +133,27 @@ def load_plan(path: str | Path) -> Plan:
         if genome not in genomes:
             genomes.append(genome)
     return Plan(spec.name or path.stem, spec, str(path), space, genomes, references)
+
+
+def _check_stage_grids(stage: StageSpec, space, path: Path, where: str) -> None:
+    """A stage's ``grid`` names continuous states and its ``controls`` controls that some
+    instance of the space declares, each setting of the right form."""
+    states = {}
+    controls = {}
+    for name, component in space.components.items():
+        states.update({component.dotted(s.name): s for s in component.states() if not s.discrete})
+        controls.update({component.dotted(c.variable): c.discrete for c in component.controls()})
+        if component.modes:
+            controls[component.dotted("mode")] = True
+    for name in stage.grid:
+        if name not in states:
+            raise InputError(f"unknown continuous state {name!r} (states of the space: {', '.join(sorted(states))})",
+                             file=path, field=f"{where}.grid.{name}")
+    for name, value in stage.controls.items():
+        if name not in controls:
+            raise InputError(f"unknown control {name!r} (controls of the space: {', '.join(sorted(controls))})",
+                             file=path, field=f"{where}.controls.{name}")
+        control_setting(value, discrete=controls[name], file=str(path), where=f"{where}.controls.{name}")
 
 
 # -- one evaluation (runs in a worker) -------------------------------------------------------
@@ -194,7 +224,7 @@ def evaluate_point(task: dict[str, Any]) -> dict[str, Any]:
     from .run import run
 
     start = time.perf_counter()
-    result = run(task_topology(task), task["cycle"], grid=task.get("grid") or None, skip_unknown_controls=True)
+    result = run(task_topology(task), task["cycle"], grid=task.get("grid") or None, skip_unknown=True)
     return {
         "status": result.status,
         "score": float(result.score),
@@ -203,6 +233,9 @@ def evaluate_point(task: dict[str, Any]) -> dict[str, Any]:
         "missed_steps": len(result.missed_steps),
         "seconds": time.perf_counter() - start,
     }
+
+
+ELSEWHERE_POLL_S = 0.05  # how often a screen looks for the results another screen on its store claimed
 
 
 # -- executors --------------------------------------------------------------------------------
@@ -219,8 +252,8 @@ class LocalExecutor:
     def submit(self, task):
         return self.pool.submit(evaluate_point, task)
 
-    def wait(self, futures):
-        done, _ = wait(futures, return_when=FIRST_COMPLETED)
+    def wait(self, futures, timeout=None):
+        done, _ = wait(futures, timeout=timeout, return_when=FIRST_COMPLETED)
         return done
 
     def close(self):
@@ -241,10 +274,13 @@ class DaskExecutor:
     def submit(self, task):
         return self.client.submit(evaluate_point, task, pure=False)
 
-    def wait(self, futures):
+    def wait(self, futures, timeout=None):
         from distributed import wait as dask_wait
 
-        return dask_wait(list(futures), return_when="FIRST_COMPLETED").done
+        try:
+            return dask_wait(list(futures), timeout=timeout, return_when="FIRST_COMPLETED").done
+        except TimeoutError:
+            return set()
 
     def close(self):
         if self.owned:
@@ -342,9 +378,12 @@ def screen(plan: Plan, store, *, workers: int = 1, scheduler=None, progress: boo
                             result.reused += 1
                             answered[point] = stored
                             continue
+                        waiting.add((genome, point))
+                        if not store.claim(key):  # another screen on this store evaluates it
+                            elsewhere[(genome, point)] = key
+                            continue
                         task = stage_task(topologies[genome], scales, stage, f"{plan.name}:{stage.name}:{genome}")
                         pending[executor.submit(task)] = (genome, point, key)
-                        waiting.add((genome, point))
                     if not answered:
                         return
                     record(genome, answered)
@@ -372,11 +411,32 @@ def screen(plan: Plan, store, *, workers: int = 1, scheduler=None, progress: boo
             finished: set[str] = set()
             bar = tqdm(total=len(survivors), desc=f"stage {stage.name}", unit="topology", disable=not progress,
                        leave=True)
+            def collect_elsewhere():
+                """Results the other screens stored for the points they claimed; a point whose
+                claim was dropped unanswered (its screen stopped) is claimed here."""
+                for (genome, point), key in list(elsewhere.items()):
+                    stored = store.get(key)
+                    if stored is None and not store.claim(key):
+                        continue
+                    del elsewhere[(genome, point)]
+                    if stored is None:
+                        task = stage_task(topologies[genome], scales_at(genome, point), stage,
+                                          f"{plan.name}:{stage.name}:{genome}")
+                        pending[executor.submit(task)] = (genome, point, key)
+                        continue
+                    waiting.discard((genome, point))
+                    result.reused += 1
+                    record(genome, {point: stored})
+                    pump(genome)
+
+            elsewhere: dict[tuple[str, tuple], str] = {}
             for genome in survivors:
                 pump(genome)
             fill()
-            while pending:
-                for future in executor.wait(list(pending)):
+            while pending or elsewhere:
+                done = executor.wait(list(pending), timeout=ELSEWHERE_POLL_S if elsewhere else None) if pending \
+                    else time.sleep(ELSEWHERE_POLL_S) or set()
+                for future in done:
                     genome, point, key = pending.pop(future)
                     waiting.discard((genome, point))
                     value = future.result()
@@ -384,6 +444,8 @@ def screen(plan: Plan, store, *, workers: int = 1, scheduler=None, progress: boo
                     result.evaluated += 1
                     record(genome, {point: value})
                     pump(genome)
+                if elsewhere:
+                    collect_elsewhere()
                 bar.set_postfix(evaluated=result.evaluated, reused=result.reused, refresh=False)
                 fill()
             bar.close()
@@ -406,6 +468,7 @@ def screen(plan: Plan, store, *, workers: int = 1, scheduler=None, progress: boo
             result.wall_s[stage.name] = time.perf_counter() - began
     finally:
         executor.close()
+        store.release()
     return result
 
 

@@ -4,14 +4,21 @@ Every evaluation is committed as it finishes, keyed by a hash of everything that
 it (the topology, the scale factors, the cycle's contents, the grids and DP settings, the
 catalogue files and the versions of ashev and its plugins), so an interrupted screen resumes
 where it stopped and recomputes nothing.
+
+Two screens may share a store: before it evaluates a design, a screen claims its key (one row
+of ``claims`` per key, owned by one screen). A screen that finds a key claimed by another live
+screen waits for that one's result; a claim whose process has died is taken over.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import os
+import socket
 import sqlite3
 import time
+import uuid
 from importlib import metadata
 from pathlib import Path
 from typing import Any, Iterable
@@ -30,7 +37,31 @@ CREATE TABLE IF NOT EXISTS stage_results (
     PRIMARY KEY (plan, stage, genome)
 );
 CREATE TABLE IF NOT EXISTS plans (name TEXT PRIMARY KEY, spec TEXT);
+CREATE TABLE IF NOT EXISTS claims (key TEXT PRIMARY KEY, owner TEXT, host TEXT, pid INTEGER, started TEXT,
+                                   created REAL);
 """
+CLAIMS = "claims"  # the one table a store from before claims lacks: added when such a store is opened
+LOCK_WAIT_S = 60.0  # how long a write waits for another screen's transaction on the same store
+
+
+def _process_start(pid: int) -> str:
+    """When process ``pid`` started (Linux: clock ticks since boot), to tell it from a later
+    process that reuses its number; ``""`` where the system does not say."""
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[19]
+    except (OSError, IndexError):
+        return ""
+
+
+def _alive(pid: int, started: str) -> bool:
+    """Whether the process that made a claim on this host still runs."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        pass
+    return not started or _process_start(pid) in (started, "")
 
 
 def _tables(connection: sqlite3.Connection) -> dict[str, list[str]]:
@@ -87,8 +118,8 @@ class Store:
         try:
             if not fresh:
                 self._check_existing(field)
-            self.connection = sqlite3.connect(self.path)
-            if fresh:
+            self.connection = sqlite3.connect(self.path, timeout=LOCK_WAIT_S)
+            if fresh or CLAIMS not in _tables(self.connection):
                 self.connection.executescript(SCHEMA)
                 self.connection.commit()
         except sqlite3.Error as exc:
@@ -106,21 +137,74 @@ class Store:
             raise InputError(f"is not a readable results store ({exc})", file=str(self.path), field=field) from None
         finally:
             probe.close()
-        if found != _expected_tables():
+        expected = _expected_tables()
+        if found != expected and found != {k: v for k, v in expected.items() if k != CLAIMS}:
             raise InputError("is an SQLite database but not an ashev results store (its tables differ); it is left "
                              "as it is", file=str(self.path), field=field)
+
+    # -- claims: one screen evaluates each design --------------------------------------------
+    @property
+    def owner(self) -> str:
+        """This store object's claim owner: one per screen, even within one process."""
+        if not hasattr(self, "_owner"):
+            self._owner = uuid.uuid4().hex
+        return self._owner
+
+    def claim(self, key: str) -> bool:
+        """Claim ``key`` for this screen to evaluate. False while another live screen holds it
+        or once its result is stored; a claim of a process that has died is taken over.
+
+        The row's primary key makes the claim atomic between processes: of two screens that
+        insert it, one fails."""
+        host, pid = socket.gethostname(), os.getpid()
+        for _ in range(3):
+            if self._stored(key):
+                return False
+            try:
+                with self.connection:
+                    self.connection.execute("INSERT INTO claims VALUES (?, ?, ?, ?, ?, ?)",
+                                            (key, self.owner, host, pid, _process_start(pid), time.time()))
+            except sqlite3.IntegrityError:
+                row = self.connection.execute("SELECT owner, host, pid, started FROM claims WHERE key = ?",
+                                              (key,)).fetchone()
+                if row is None:
+                    continue  # its result came in meanwhile: look again
+                owner, their_host, their_pid, started = row
+                if owner == self.owner:
+                    return True
+                if their_host != host or (their_pid != pid and _alive(their_pid, started)):
+                    return False
+                with self.connection:  # a dead screen's (or an ended one's in this process): take it over
+                    self.connection.execute("DELETE FROM claims WHERE key = ? AND owner = ?", (key, owner))
+                continue
+            if self._stored(key):  # stored between the look and the claim
+                with self.connection:
+                    self.connection.execute("DELETE FROM claims WHERE key = ? AND owner = ?", (key, self.owner))
+                return False
+            return True
+        return False
+
+    def _stored(self, key: str) -> bool:
+        return self.connection.execute("SELECT 1 FROM evaluations WHERE key = ?", (key,)).fetchone() is not None
+
+    def release(self) -> None:
+        """Drop this screen's claims that no result answered (a screen stopped early)."""
+        with self.connection:
+            self.connection.execute("DELETE FROM claims WHERE owner = ?", (self.owner,))
 
     def get(self, key: str) -> dict[str, Any] | None:
         row = self.connection.execute("SELECT result FROM evaluations WHERE key = ?", (key,)).fetchone()
         return json.loads(row[0]) if row else None
 
     def put(self, key: str, plan: str, stage: str, genome: str, scales: dict, cycle: str, result: dict) -> None:
-        self.connection.execute(
-            "INSERT OR REPLACE INTO evaluations VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-            (key, plan, stage, genome, json.dumps(scales, sort_keys=True), cycle, result["status"],
-             result["score"], result.get("fuel_g"), json.dumps(result), result.get("seconds", 0.0), time.time()),
-        )
-        self.connection.commit()
+        """Store an evaluation and drop its claim, in one transaction."""
+        with self.connection:
+            self.connection.execute(
+                "INSERT OR REPLACE INTO evaluations VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                (key, plan, stage, genome, json.dumps(scales, sort_keys=True), cycle, result["status"],
+                 result["score"], result.get("fuel_g"), json.dumps(result), result.get("seconds", 0.0), time.time()),
+            )
+            self.connection.execute("DELETE FROM claims WHERE key = ?", (key,))
 
     def put_stage(self, plan: str, stage: str, genome: str, row: dict) -> None:
         self.connection.execute(

@@ -2,7 +2,10 @@
 
 For a model and a drive cycle: the exogenous drivers per step come from the components that
 declare them; every control takes the values of its grid; the model is evaluated over all
-steps x all combinations in one vectorised pass (in blocks of steps, to bound memory). Each
+steps x all combinations in one vectorised pass (in blocks of steps, to bound memory). A
+combination that repeats another exactly (a control that none of its modes' solutions uses,
+such as an unfuelled engine's torque) is left out: the Accord's table is 25 times narrower
+for it. Each
 entry is feasible when every component's limits hold and every variable is finite. Per entry
 the table keeps the stage costs and the inputs of the components' state transitions, which is
 all the dynamic programme needs.
@@ -34,6 +37,35 @@ class GridSetting:
     upper: float | None = None
 
 
+MAX_CONTROL_POINTS = 100_001  # a control's grid points at most (as a state's): a grid is allocated
+
+
+def control_setting(value: Any, *, discrete: bool, file: str | None, where: str) -> GridSetting:
+    """One ``controls:`` setting, ``N`` or ``{points, lower, upper}``, checked without a model
+    (a plan's stage sets grids for a whole space)."""
+    if isinstance(value, bool):
+        raise InputError("expected a number of points or a mapping", file=file, field=where)
+    if isinstance(value, int):
+        value = {"points": value}
+    if not isinstance(value, Mapping) or set(value) - {"points", "lower", "upper"}:
+        raise InputError("expected a number of points or a mapping with points, lower, upper", file=file, field=where)
+    points = value.get("points")
+    if points is not None and (not isinstance(points, int) or isinstance(points, bool)
+                               or not 1 <= points <= MAX_CONTROL_POINTS):
+        raise InputError(f"points must be an integer from 1 to {MAX_CONTROL_POINTS:,}", file=file,
+                         field=f"{where}.points")
+    if discrete and points is not None:
+        raise InputError("a discrete control takes all its choices; points cannot be set", file=file, field=where)
+    for bound in ("lower", "upper"):
+        if bound in value and (isinstance(value[bound], bool) or not isinstance(value[bound], (int, float))):
+            raise InputError("must be a number", file=file, field=f"{where}.{bound}")
+        if bound in value and not math.isfinite(value[bound]):
+            raise InputError("must be a finite number", file=file, field=f"{where}.{bound}")
+    if "lower" in value and "upper" in value and not value["lower"] < value["upper"]:
+        raise InputError("needs lower < upper", file=file, field=where)
+    return GridSetting(points, value.get("lower"), value.get("upper"))
+
+
 def grid_settings(
     raw: Mapping[str, Any], model: Model, *, file: str | None = None, skip_unknown: bool = False
 ) -> dict[str, GridSetting]:
@@ -51,25 +83,7 @@ def grid_settings(
         if name not in specs:
             known = ", ".join(specs) or "none"
             raise InputError(f"unknown control {name!r} (controls of this model: {known})", file=file, field=where)
-        if isinstance(value, bool):
-            raise InputError("expected a number of points or a mapping", file=file, field=where)
-        if isinstance(value, int):
-            value = {"points": value}
-        if not isinstance(value, Mapping) or set(value) - {"points", "lower", "upper"}:
-            raise InputError("expected a number of points or a mapping with points, lower, upper", file=file, field=where)
-        points = value.get("points")
-        if points is not None and (not isinstance(points, int) or isinstance(points, bool) or points < 1):
-            raise InputError("points must be a positive integer", file=file, field=f"{where}.points")
-        if specs[name].discrete and points is not None:
-            raise InputError("a discrete control takes all its choices; points cannot be set", file=file, field=where)
-        for bound in ("lower", "upper"):
-            if bound in value and (isinstance(value[bound], bool) or not isinstance(value[bound], (int, float))):
-                raise InputError("must be a number", file=file, field=f"{where}.{bound}")
-            if bound in value and not math.isfinite(value[bound]):
-                raise InputError("must be a finite number", file=file, field=f"{where}.{bound}")
-        if "lower" in value and "upper" in value and not value["lower"] < value["upper"]:
-            raise InputError("needs lower < upper", file=file, field=where)
-        settings[name] = GridSetting(points, value.get("lower"), value.get("upper"))
+        settings[name] = control_setting(value, discrete=specs[name].discrete, file=file, where=where)
     return settings
 
 
@@ -84,11 +98,6 @@ def control_specs_on(model: Model, grids: Mapping[str, GridSetting] | None) -> d
     """Every control's declaration with its grid setting applied."""
     grids = grids or {}
     return {name: with_grid_setting(spec, grids.get(name)) for name, spec in model.control_specs().items()}
-
-
-def combination_count(specs: Mapping[str, Control]) -> int:
-    """Number of control combinations on these grids (the table's width)."""
-    return int(np.prod([len(spec.grid()) for spec in specs.values()]))
 
 
 def with_grid_setting(spec: Control, setting: GridSetting | None) -> Control:
@@ -111,7 +120,8 @@ class LookupTable:
     """Costs, feasibility and state inputs for every step x control combination.
 
     Arrays are ``(steps, combinations)``; ``combinations[k]`` holds the grid index of each
-    control (in ``controls`` order) of combination ``k``.
+    control (in ``controls`` order) of combination ``k``, one of the distinct combinations
+    (``table_combinations``).
     """
 
     model: Model
@@ -171,34 +181,61 @@ def exogenous_values(model: Model, cycle: Any) -> dict[str, np.ndarray]:
     return values
 
 
-def redundant_combinations(model: Model, controls: list[str], specs: Mapping[str, Control],
-                           combinations: np.ndarray) -> np.ndarray:
-    """Combinations that repeat another exactly: a control that none of the solutions of the
-    combination's discrete modes uses (an unfuelled engine's torque, fixed at its drag) is
-    evaluated at its first grid value only."""
-    redundant = np.zeros(combinations.shape[0], dtype=bool)
+def _mode_usage(model: Model, controls: list[str], specs: Mapping[str, Control]):
+    """``(chosen, used)``: the columns of the discrete mode controls that the optimiser chooses,
+    and, per choice of their modes (a tuple of grid indices), the controls that some solution
+    of those modes uses as a driver. A choice absent from ``used`` uses every control."""
     moded = [c for c in model.topology.instances.values() if c.modes]
     chosen = [j for j, name in enumerate(controls) if name in model.mode_controls and specs[name].discrete]
-    if not chosen:
-        return redundant
-    by_mode: dict[tuple, set[str]] = {}
+    used: dict[tuple, set[str]] = {}
     for combo, solution in model.solutions.items():
         if solution.status != OK:
             continue
         key = tuple(moded[i].modes.index(combo[i]) for i in range(len(moded))
                     if specs[model.mode_controls[i]].discrete)
-        used = by_mode.setdefault(key, set())
-        used.update(dotted_name(d) for d in solution.drivers)
-    rows = combinations[:, chosen]
-    for key, used in by_mode.items():
-        here = np.all(rows == np.asarray(key), axis=1)
+        used.setdefault(key, set()).update(dotted_name(d) for d in solution.drivers)
+    return chosen, used
+
+
+def _distinct_ranges(model: Model, specs: Mapping[str, Control]):
+    """For each choice of the optimiser's discrete modes, the grid indices each control takes
+    there: all of its grid where a solution of those modes uses it, else its first value only
+    (an unfuelled engine's torque, fixed at its drag, would repeat the same entry)."""
+    controls = list(model.controls)
+    sizes = [len(specs[name].grid()) for name in controls]
+    chosen, used = _mode_usage(model, controls, specs)
+    for key in itertools.product(*(range(sizes[j]) for j in chosen)):
+        drivers = used.get(key)
+        ranges = []
         for j, name in enumerate(controls):
-            if j not in chosen and name not in used:
-                redundant |= here & (combinations[:, j] > 0)
-    return redundant
+            if j in chosen:
+                ranges.append(np.array([key[chosen.index(j)]]))
+            elif drivers is None or name in drivers:
+                ranges.append(np.arange(sizes[j]))
+            else:
+                ranges.append(np.array([0]))
+        yield ranges
 
 
-DEFAULT_MAX_MEMORY = 4 * 1024**3  # issue 15 asks 2 GB: the Accord's UDDS table (2.8 GB) must shrink first
+def table_width(model: Model, specs: Mapping[str, Control]) -> int:
+    """How many control combinations a lookup table holds on these grids (its width): every
+    combination of the grids less those that repeat another exactly."""
+    return sum(math.prod(len(r) for r in ranges) for ranges in _distinct_ranges(model, specs))
+
+
+def table_combinations(model: Model, specs: Mapping[str, Control]) -> np.ndarray:
+    """The grid indices ``(combinations, controls)`` of every distinct combination, in the
+    lexicographic order of the full grid (so ties resolve as over the full grid)."""
+    n = len(model.controls)
+    if not n:
+        return np.zeros((1, 0), dtype=np.int32)
+    blocks = [np.stack(np.meshgrid(*ranges, indexing="ij"), axis=-1).reshape(-1, n)
+              for ranges in _distinct_ranges(model, specs)]
+    combos = np.concatenate(blocks).astype(np.int32)
+    return combos[np.lexsort(combos.T[::-1])]
+
+
+DEFAULT_MAX_MEMORY = 2 * 1024**3  # every shipped topology, cycle and plan stage fits (1.2 GB at most)
 MEMORY_ENV = "ASHEV_MAX_MEMORY"
 _UNITS = {"": 1, "B": 1, "K": 1024, "KB": 1024, "M": 1024**2, "MB": 1024**2, "G": 1024**3, "GB": 1024**3,
           "T": 1024**4, "TB": 1024**4}
@@ -240,7 +277,7 @@ def check_memory(estimate: float, what: str, advice: str, *, file: str | None = 
 def table_bytes(model: Model, steps: int, specs: Mapping[str, Control]) -> float:
     """What a lookup table keeps per step and combination: the feasibility flag, every cost and
     state input, and the values of the controls whose value depends on the step."""
-    combinations = float(combination_count(specs))
+    combinations = float(table_width(model, specs))
     components = model.topology.instances.values()
     floats = (sum(len(c.costs()) for c in components) + sum(len(s.inputs) for c in components for s in c.states())
               + sum(1 for name in model.controls if specs[name].value_map is not None))
@@ -262,12 +299,11 @@ def build_table(
     specs = control_specs_on(model, grids)
     controls = list(model.controls)
     check_memory(table_bytes(model, steps, specs), f"the lookup table ({steps:,} steps x "
-                 f"{combination_count(specs):,} control combinations)",
+                 f"{table_width(model, specs):,} control combinations)",
                  "coarsen the controls' grids (controls: NAME: POINTS) or use a shorter cycle",
                  file=model.topology.source)
     axes = [specs[name].grid() for name in controls]
-    index_axes = [np.arange(len(a)) for a in axes]
-    combinations = np.array(list(itertools.product(*index_axes)), dtype=np.int32).reshape(-1, len(controls))
+    combinations = table_combinations(model, specs)
     n_comb = combinations.shape[0]
 
     # Control values: (1, C) when they do not depend on the step, else (steps, C).
@@ -279,8 +315,6 @@ def build_table(
         value = np.asarray(specs[name].to_value(u, context), dtype=float)
         control_values[name] = np.atleast_2d(value)
 
-    evaluated = np.flatnonzero(~redundant_combinations(model, controls, specs, combinations))
-    evaluated_values = {name: array[:, evaluated] for name, array in control_values.items()}
     components = list(model.topology.instances.values())
     limits = [(c, limit) for c in components for limit in c.limits()]
     costs_spec = [(c, cost) for c in components for cost in c.costs()]
@@ -293,16 +327,15 @@ def build_table(
         for c, state in states
     }
     failures = {c.dotted(limit.name): 0 for c, limit in limits}
-    n_eval = evaluated.size
-    block = max(1, BLOCK_ENTRIES // max(n_eval, 1))
+    block = max(1, BLOCK_ENTRIES // max(n_comb, 1))
     for lo in range(0, steps, block):
         hi = min(steps, lo + block)
         values = {name: exogenous[name][lo:hi, None] for name in model.exogenous}
-        for name, array in evaluated_values.items():
+        for name, array in control_values.items():
             values[name] = array if array.shape[0] == 1 else array[lo:hi]
         with np.errstate(all="ignore"):
             out = model.evaluate(values)
-            ok = np.ones((hi - lo, n_eval), dtype=bool)
+            ok = np.ones((hi - lo, n_comb), dtype=bool)
             for name in model.variables:
                 ok &= np.isfinite(out[name])
             for component, limit in limits:
@@ -310,12 +343,12 @@ def build_table(
                 passed = np.asarray(margin) >= 0
                 failures[component.dotted(limit.name)] += int((ok & ~passed).sum())
                 ok &= passed
-        feasible[lo:hi, evaluated] = ok
+        feasible[lo:hi] = ok
         for component, cost in costs_spec:
-            costs[component.dotted(cost.name)][lo:hi, evaluated] = out[component.dotted(cost.rate)] * cycle.dt_s
+            costs[component.dotted(cost.name)][lo:hi] = out[component.dotted(cost.rate)] * cycle.dt_s
         for component, state in states:
             for i in state.inputs:
-                state_inputs[component.dotted(state.name)][component.dotted(i)][lo:hi, evaluated] = \
+                state_inputs[component.dotted(state.name)][component.dotted(i)][lo:hi] = \
                     out[component.dotted(i)]
 
     return LookupTable(

@@ -119,8 +119,13 @@ def validation_error(exc: ValidationError, *, file: str | Path | None, prefix: s
     """The first pydantic error as an :class:`InputError` naming its field."""
     first = exc.errors()[0]
     # Union members appear in the location as type tags ("constrained-float"): not fields.
-    loc = ".".join(str(part) for part in first["loc"] if not (isinstance(part, str) and ("-" in part or "[" in part)))
-    field = ".".join(part for part in (prefix, loc) if part)
+    loc = ""
+    for part in first["loc"]:
+        if isinstance(part, int):
+            loc += f"[{part}]"  # a list's item, as the other messages write it: stages[0]
+        elif not ("-" in part or "[" in part):
+            loc += f".{part}" if loc else part
+    field = prefix + loc if loc.startswith("[") else ".".join(part for part in (prefix, loc) if part)
     message = first["msg"].removeprefix("Value error, ")
     if first["type"] == "extra_forbidden":
         message = "unknown field"

@@ -75,7 +75,7 @@ def resized(spec: dict, cycle: str, grid: dict) -> tuple[dict, int]:
         return out
 
     def score(scales):
-        return run(ashev.topology_from_dict(at(scales)), cycle, grid=grid, skip_unknown_controls=True).score
+        return run(ashev.topology_from_dict(at(scales)), cycle, grid=grid, skip_unknown=True).score
 
     outcome = size(score, sizing)
     return at(outcome.optimum), outcome.evaluations
@@ -104,7 +104,7 @@ def main() -> None:
             evaluations = 0
             if args.resize:
                 variant, evaluations = resized(variant, cycle, grid)
-            result = run(ashev.topology_from_dict(variant, source=label), cycle, grid=grid, skip_unknown_controls=True)
+            result = run(ashev.topology_from_dict(variant, source=label), cycle, grid=grid, skip_unknown=True)
             fuel[lossy] = (result.status, result.score, result.costs.get("fuel_g"))
             if args.resize:
                 scales = {k: v.get("scale", 1.0) for k, v in variant["instances"].items()

@@ -174,7 +174,7 @@ def test_command_line_requirements_add_to_the_topology_s():
 
 @pytest.mark.parametrize("item, words", [
     ("zero_to_100_kmh_s=-1", "--require.zero_to_100_kmh_s"),
-    ("grade=150@50", "--require.grades.0.percent"),
+    ("grade=150@50", "--require.grades[0].percent"),
     ("grade=6", "expected NAME=VALUE"),
     ("acceleration=3", "unknown requirement 'acceleration'"),
 ])

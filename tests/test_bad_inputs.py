@@ -190,10 +190,10 @@ def test_a_cycle_cell_with_an_underscore_is_not_a_number(tmp_path, capsys):
 
 # -- resource guards -------------------------------------------------------------------------------
 def test_a_table_above_the_memory_limit_is_refused_before_it_is_built(capsys, monkeypatch):
-    monkeypatch.setenv("ASHEV_MAX_MEMORY", "100MB")  # the DP (0.1 GB) fits, its table (0.3 GB) not
+    monkeypatch.setenv("ASHEV_MAX_MEMORY", "100MB")  # the DP (0.06 GB) fits, its table (0.19 GB) not
     line = refused(["run", "prius_2022", "--cycle", "udds"], capsys, "prius_2022.yaml", "lookup table",
-                   "5,292 control combinations", "ASHEV_MAX_MEMORY")
-    assert "about 0.3 GB, above the limit of 0.1 GB" in line
+                   "2,772 control combinations", "ASHEV_MAX_MEMORY")
+    assert "about 0.2 GB, above the limit of 0.1 GB" in line
 
 
 def test_a_dp_above_the_memory_limit_is_refused(capsys):

@@ -98,11 +98,11 @@ def test_a_requirement_not_met_is_a_named_status_with_a_failing_score(write_yaml
 
 @pytest.mark.parametrize("values, field", [
     ({"time": -1, "grade": 3}, "requirements.zero_to_100_kmh_s"),
-    ({"time": 10, "grade": 150}, "requirements.grades.0.percent"),
+    ({"time": 10, "grade": 150}, "requirements.grades[0].percent"),
     ({"time": ".nan", "grade": 3}, "requirements.zero_to_100_kmh_s"),
-    ({"time": 10, "grade": ".inf"}, "requirements.grades.0.percent"),
+    ({"time": 10, "grade": ".inf"}, "requirements.grades[0].percent"),
     ({"time": "true", "grade": 3}, "requirements.zero_to_100_kmh_s"),
-    ({"time": 10, "grade": "true"}, "requirements.grades.0.percent"),
+    ({"time": 10, "grade": "true"}, "requirements.grades[0].percent"),
 ])
 def test_bad_requirements_are_one_line(write_yaml, capsys, values, field):
     assert main(["run", str(_series_with(write_yaml, **values))]) == 2

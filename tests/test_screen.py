@@ -90,7 +90,7 @@ STAGES = """\
     (STAGES.replace("hwfet_start", "nowhere"), "stages[0].cycle"),
     (STAGES.replace("[ice, em]", "[ice, flux]"), "stages[0].vars"),
     (STAGES.replace("keep: best", "keep: some"), "stages[0].keep"),
-    (STAGES + "    colour: red\n", "stages.0.colour"),
+    (STAGES + "    colour: red\n", "stages[0].colour"),
 ])
 def test_bad_plans_fail_before_any_work(tmp_path, stages, field, capsys):
     path = write_plan(tmp_path, stages)

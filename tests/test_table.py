@@ -131,11 +131,12 @@ def test_control_grids_come_from_plugins_and_the_topology(write_yaml):
     model = ashev.assemble(topology)
     grids = grid_settings(topology.spec.controls, model, file=topology.source)
     table = build_table(model, load_cycle("hwfet"), grids)
-    # brake 3 x torque 11 x speed 6, times the engine's 2 modes (fuelled, unfuelled) and the
-    # planetary's 2 flow modes; the final drive's mode follows the cycle (1 point).
+    # brake 3 x speed 6 x the planetary's 2 flow modes, times the engine's torque: 11 points
+    # fuelled, its drag alone unfuelled (the other 10 would repeat it); the final drive's mode
+    # follows the cycle (1 point).
     assert {name: len(table.specs[name].grid()) for name in model.mode_controls} == \
         {"fd.mode": 1, "ice.mode": 2, "psd.mode": 2}
-    assert table.n_combinations == 3 * 11 * 6 * 2 * 2
+    assert table.n_combinations == 3 * 6 * 2 * (11 + 1)
     assert np.isclose(table.control_values["ice.shaft.speed"].max(), 400.0)
     with pytest.raises(InputError, match="controls.ice.torque"):
         grid_settings({"ice.torque": 5}, model, file=str(path))

@@ -28,7 +28,7 @@ nodes:
     - {name: bus, ports: [em.terminal, gen.terminal, bat.terminal, body.accessory]}
 controls:
   # The generator's torque is free only with the lock-up clutch closed (open, it balances the
-  # engine): a coarser grid for it and the engine's speed keeps the table within memory on
-  # the long cycles (111,132 combinations at 21 points each; 44,352 here).
+  # engine): coarser grids for it and the engine's speed (44,352 combinations, 1,782 of them
+  # distinct: the table's width) are the settings the validation's figures were measured at.
   gen.shaft.torque: 11
   ice.shaft.speed: 16
