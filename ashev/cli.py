@@ -199,10 +199,12 @@ def enumerate_command(space_ref, as_json, write_dir, no_assemble) -> None:
 def draw_command(topology, genome, space_ref, output) -> None:
     """Draw a topology: components, the shafts and the bus that join them."""
     from .draw import draw_topology
-    from .outputs import check_file
+    from .outputs import check_file, kept_on_failure
 
     check_file(output, "-o")
-    draw_topology(_topology_argument(topology, genome, space_ref), output)
+    topology = _topology_argument(topology, genome, space_ref)
+    with kept_on_failure(output, "-o", "nothing else was computed"):
+        draw_topology(topology, output)
     click.echo(f"wrote {output}")
 
 
@@ -247,7 +249,7 @@ def _memory_option(command):
 def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_out, csv_out, plot_dir, accessory_w,
                 variant) -> None:
     """Optimal energy management of TOPOLOGY (or --genome) over a cycle by dynamic programming."""
-    from .outputs import check_file, check_folder, write_text
+    from .outputs import check_file, check_folder, kept_on_failure, write_text
     from .run import run
 
     check_file(json_out, "--json")
@@ -264,17 +266,16 @@ def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_ou
         click.echo(result.summary())
         if json_out:
             write_text(json_out, json.dumps(result.to_json(), indent=2), "--json")
+    kept = "the run's summary is above" if json_out != "-" else "the run's JSON is above"
     if csv_out:
-        try:
+        with kept_on_failure(csv_out, "--csv", kept):
             result.write_csv(csv_out)
-        except OSError as exc:
-            raise InputError(f"cannot be written ({exc.strerror}); the run's summary is above", file=csv_out,
-                             field="--csv") from None
     if plot_dir:
         from .plots import write_plots
 
-        for path in write_plots(result, plot_dir):
-            click.echo(f"wrote {path}", err=True)
+        with kept_on_failure(plot_dir, "--plot", kept):
+            for path in write_plots(result, plot_dir):
+                click.echo(f"wrote {path}", err=True)
 
 
 @cli.command("rule")

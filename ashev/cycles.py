@@ -16,6 +16,7 @@ length. The formats are described in ``docs/cycles.md``.
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -41,6 +42,9 @@ JOINT_TOLERANCE_M_PER_S = 1e-3
 # A grade is rise over run. Nothing drivable is steeper than 1 (45 degrees), so a larger value
 # is almost certainly a percentage or an angle written by mistake.
 MAX_GRADE = 1.0
+
+# A number as a data file writes it: ASCII digits, optional sign, point and exponent.
+DECIMAL = re.compile(r"[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?")
 
 COMPOSITION_FIELDS = {"name", "description", "sources", "step_s", "segments"}
 WINDOW_FIELDS = {"cycle", "start_s", "end_s", "grade", "note"}
@@ -375,7 +379,7 @@ def _read_csv(path: Path) -> Cycle:
         for column, index in columns.items():
             cell = cells[index]
             try:
-                if "_" in cell:  # Python reads 1_000 as 1000; a data file never means that
+                if not DECIMAL.fullmatch(cell):  # Python also reads 1_000, "١" (Arabic-Indic one), nan
                     raise ValueError(cell)
                 value = float(cell)
             except ValueError:

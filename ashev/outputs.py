@@ -11,13 +11,18 @@ from __future__ import annotations
 import os
 import re
 import sys
+import tempfile
+from contextlib import contextmanager
 from pathlib import Path
 
 from .errors import InputError
 
 
 def check_file(path: str | os.PathLike | None, option: str) -> None:
-    """``path`` can be created or overwritten as a file (``-``, standard output, always can)."""
+    """``path`` can be created or overwritten as a file (``-``, standard output, always can).
+
+    The check opens the file (and removes it again if it made it): permissions alone do not
+    say what a special file system (``/proc``) or a full disk will allow."""
     if path is None or str(path) == "-":
         return
     text = str(path)
@@ -26,34 +31,55 @@ def check_file(path: str | os.PathLike | None, option: str) -> None:
     target = Path(text)
     if target.is_dir():
         raise InputError("is a folder; give a file name", file=target, field=option)
-    if target.exists() and not os.access(target, os.W_OK):
-        raise InputError("exists and cannot be written", file=target, field=option)
     parent = target.resolve().parent
     if not parent.is_dir():
         raise InputError(f"its folder {parent} does not exist", file=target, field=option)
-    if not target.exists() and not os.access(parent, os.W_OK | os.X_OK):
-        raise InputError(f"its folder {parent} cannot be written", file=target, field=option)
+    existed = target.exists()
+    try:
+        with open(target, "a" if existed else "x"):
+            pass
+    except OSError as exc:
+        what = "exists and cannot be written" if existed else f"cannot be created in {parent}"
+        raise InputError(f"{what} ({exc.strerror})", file=target, field=option) from None
+    if not existed:
+        target.unlink()
 
 
 def check_folder(path: str | os.PathLike | None, option: str) -> None:
-    """``path`` is a folder that exists and can be written, or one that can be created."""
+    """``path`` is a folder that exists and can be written, or one that can be created: a file
+    is made in it and removed (a folder made for the check is removed too)."""
     if path is None:
         return
     text = str(path)
     if not text.strip():
         raise InputError("needs a folder name", field=option)
     target = Path(text)
-    if target.exists():
-        if not target.is_dir():
-            raise InputError("exists and is not a folder", file=target, field=option)
-        if not os.access(target, os.W_OK | os.X_OK):
-            raise InputError("is a folder that cannot be written", file=target, field=option)
-        return
-    existing = target.resolve().parent
-    while not existing.exists():
-        existing = existing.parent
-    if not existing.is_dir() or not os.access(existing, os.W_OK | os.X_OK):
-        raise InputError(f"cannot be created: {existing} cannot be written", file=target, field=option)
+    if target.exists() and not target.is_dir():
+        raise InputError("exists and is not a folder", file=target, field=option)
+    made = []
+    try:
+        for folder in reversed([target, *target.parents]):
+            if not folder.exists():
+                folder.mkdir()
+                made.append(folder)
+        with tempfile.TemporaryFile(dir=target):
+            pass
+    except OSError as exc:
+        what = "is a folder that cannot be written" if not made and target.exists() else "cannot be created"
+        raise InputError(f"{what} ({exc.strerror})", file=target, field=option) from None
+    finally:
+        for folder in reversed(made):
+            folder.rmdir()
+
+
+@contextmanager
+def kept_on_failure(path: str | os.PathLike, option: str, kept: str):
+    """Writes under ``path`` (plots, a CSV) that fail after the computation: one line saying
+    so and where the result is kept (``kept``: "the run's summary is above")."""
+    try:
+        yield
+    except OSError as exc:
+        raise InputError(f"cannot be written ({exc.strerror}); {kept}", file=path, field=option) from None
 
 
 def safe_name(text: str) -> str:

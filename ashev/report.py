@@ -7,7 +7,7 @@ from typing import Any
 from .assembly import assemble
 from .component import dotted_name
 from .model import OK
-from .outputs import safe_name
+from .outputs import kept_on_failure, safe_name
 from .topology import load_topology
 
 
@@ -179,7 +179,8 @@ def enumeration_report(space_ref=None, *, assemble_each: bool = True, write_dir=
         if write_dir:
             text = yaml.safe_dump({"name": f"{space.name}-{genome}", "description": rows[-1]["name"],
                                    "space": space.name, "genome": genome}, sort_keys=False)
-            (Path(write_dir) / safe_name(f"{space.name}_{genome}.yaml")).write_text(text)
+            with kept_on_failure(write_dir, "--write", f"{len(rows) - 1} genomes were written before it"):
+                (Path(write_dir) / safe_name(f"{space.name}_{genome}.yaml")).write_text(text)
     return {
         "space": space.name,
         "length": space.length,
@@ -228,7 +229,8 @@ def results_report(db, plot_dir=None) -> dict[str, Any]:
             ax.set_title(f"{entry['plan']}: stage {entry['stage']}")
             fig.tight_layout()
             path = Path(plot_dir) / safe_name(f"ranked_{entry['plan']}_{entry['stage']}.png")
-            fig.savefig(path, dpi=110)
+            with kept_on_failure(plot_dir, "--plot", "the store is unchanged"):
+                fig.savefig(path, dpi=110)
             plt.close(fig)
             entry["plot"] = str(path)
         for plan, record in records.items():

@@ -298,7 +298,9 @@ def build_table(
     steps = len(next(iter(exogenous.values())))
     specs = control_specs_on(model, grids)
     controls = list(model.controls)
-    check_memory(table_bytes(model, steps, specs), f"the lookup table ({steps:,} steps x "
+    of_cycle = f" of {cycle.source or cycle.name}" if getattr(cycle, "source", None) or getattr(cycle, "name", None) \
+        else ""
+    check_memory(table_bytes(model, steps, specs), f"the lookup table ({steps:,} steps{of_cycle} x "
                  f"{table_width(model, specs):,} control combinations)",
                  "coarsen the controls' grids (controls: NAME: POINTS) or use a shorter cycle",
                  file=model.topology.source)
