@@ -158,9 +158,15 @@ def _check_stage_grids(stage: StageSpec, space, path: Path, where: str) -> None:
 
 # -- one evaluation (runs in a worker) -------------------------------------------------------
 def _init_worker() -> None:
-    """One compute thread per worker: the pool, not numba, uses the cores."""
+    """One compute thread per worker: the pool, not numba, uses the cores. The environment
+    variable comes too late where the spawned worker imported numba with ``__main__`` (``python
+    -m ashev``): ``set_num_threads`` still applies. Without it, two screens side by side took
+    14 s per evaluation instead of 0.2 s (numba's threads of four processes on two cores)."""
     os.environ["NUMBA_NUM_THREADS"] = "1"
     os.environ.setdefault("OMP_NUM_THREADS", "1")
+    import numba
+
+    numba.set_num_threads(1)
 
 
 def task_topology(task: dict[str, Any]):

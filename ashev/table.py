@@ -298,8 +298,8 @@ def build_table(
     steps = len(next(iter(exogenous.values())))
     specs = control_specs_on(model, grids)
     controls = list(model.controls)
-    of_cycle = f" of {cycle.source or cycle.name}" if getattr(cycle, "source", None) or getattr(cycle, "name", None) \
-        else ""
+    label = getattr(cycle, "source", None) or getattr(cycle, "name", None)
+    of_cycle = f" of {label}" if label else ""
     check_memory(table_bytes(model, steps, specs), f"the lookup table ({steps:,} steps{of_cycle} x "
                  f"{table_width(model, specs):,} control combinations)",
                  "coarsen the controls' grids (controls: NAME: POINTS) or use a shorter cycle",
