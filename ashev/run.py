@@ -259,16 +259,21 @@ def dp_options(topology: Topology, grid: Mapping[str, int] | None = None, **over
     return options
 
 
-def _check_dp_memory(model: Model, steps: int, grids, options, source) -> None:
-    """The DP keeps a value and a policy per step and state point, and evaluates every
-    combination at every state point of a step: refuse it before it allocates too much."""
+def dp_bytes(model: Model, steps: int, grids, options) -> tuple[float, float, int]:
+    """``(bytes, state points, combinations)`` of a DP: it keeps a value and a policy per step
+    and state point, and evaluates every combination at every state point of a step."""
     points = 1.0
     for component in model.topology.instances.values():
         for state in component.states():
             if not state.discrete:
                 points *= options.grid.get(component.dotted(state.name), options.default_points)
     combinations = table_width(model, control_specs_on(model, grids))
-    estimate = steps * points * 12 + combinations * points * 16
+    return steps * points * 12 + combinations * points * 16, points, combinations
+
+
+def _check_dp_memory(model: Model, steps: int, grids, options, source) -> None:
+    """Refuse a DP before it allocates too much."""
+    estimate, points, combinations = dp_bytes(model, steps, grids, options)
     check_memory(estimate, f"the dynamic programme ({points:,.0f} state points x {combinations:,} control "
                  f"combinations)", "use fewer state points (--grid, dp.grid)", file=source)
 

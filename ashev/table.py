@@ -235,7 +235,7 @@ def table_combinations(model: Model, specs: Mapping[str, Control]) -> np.ndarray
     return combos[np.lexsort(combos.T[::-1])]
 
 
-DEFAULT_MAX_MEMORY = 2 * 1024**3  # every shipped topology, cycle and plan stage fits (1.2 GB at most)
+DEFAULT_MAX_MEMORY = 2 * 1024**3  # every shipped topology, cycle and plan stage fits (1.1 GB at most)
 MEMORY_ENV = "ASHEV_MAX_MEMORY"
 _UNITS = {"": 1, "B": 1, "K": 1024, "KB": 1024, "M": 1024**2, "MB": 1024**2, "G": 1024**3, "GB": 1024**3,
           "T": 1024**4, "TB": 1024**4}

@@ -39,7 +39,7 @@ controls:
   # Two final drives whose axles carry no demand of their own: each one's direction of power
   # flow is a choice (x 4), so coarser grids keep the table within the default memory limit
   # of 2 GB on every shipped cycle (15,120 distinct combinations of 27,216 on these grids;
-  # 0.85 GB on UDDS, 1.1 GB on WLTC).
+  # 0.79 GB on UDDS, 1.04 GB on WLTC).
   ice.shaft.torque: 9
   ice.shaft.speed: 9
   em.shaft.torque: 7
