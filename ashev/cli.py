@@ -250,7 +250,7 @@ def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_ou
                 variant) -> None:
     """Optimal energy management of TOPOLOGY (or --genome) over a cycle by dynamic programming."""
     from .outputs import check_file, check_folder, kept_on_failure, write_text
-    from .run import run
+    from .runner import run
 
     check_file(json_out, "--json")
     check_file(csv_out, "--csv")
@@ -293,7 +293,7 @@ def rule_command(topology: str, cycle_name: str | None, strategy: str, factor: f
     """Write the controls of a causal rule (replay them with ashev run --controls)."""
     from .assembly import assemble
     from .outputs import check_file
-    from .run import dp_options, resolve_cycle
+    from .runner import dp_options, resolve_cycle
     from .strategies import (adaptive_ecms, check_adaptive_settings, controls_from_combinations, ecms, thermostat,
                              write_controls)
     from .table import build_table, topology_grid_settings
@@ -419,7 +419,7 @@ def _bounds_option(text: str | None, n: int) -> tuple[list[float], list[float]]:
 def size_command(topology, genome, space_ref, cycle_name, variables, bounds, tolerance, max_iterations, initial_step,
                  complete_poll, grid, require, requirements_use) -> None:
     """Size components by pattern search on the score of ashev run (Table 7.1)."""
-    from .run import requirement_lines, run
+    from .runner import requirement_lines, run
     from .sizing import SizingSpec, size
     from .topology import requirements_with, topology_from_dict
 
@@ -485,7 +485,7 @@ def size_command(topology, genome, space_ref, cycle_name, variables, bounds, tol
 def screen_command(plan, db, workers, scheduler) -> None:
     """Run a multi-stage screening plan; resumes from the store without recomputing."""
     from .outputs import check_file
-    from .screen import load_plan, screen
+    from .screening import load_plan, screen
     from .store import Store
 
     check_file(db, "--db")

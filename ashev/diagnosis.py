@@ -19,7 +19,7 @@ each component's ``limits()``.
 
 Examples
 --------
->>> from ashev.run import run
+>>> from ashev.runner import run
 >>> result = run("series", "us06_segment", grid={"bat.soc": 101})
 >>> result.status
 'missing_entries'

@@ -243,8 +243,8 @@ def results_report(db, plot_dir=None) -> dict[str, Any]:
 def _best_plots(plan: str, record: dict | None, entry: dict, directory) -> list:
     """Re-run the best feasible topology of a stage with that stage's settings; its DP plots."""
     from .plots import write_plots
-    from .run import run
-    from .screen import FEASIBLE, stage_settings, stage_topology
+    from .runner import run
+    from .screening import FEASIBLE, stage_settings, stage_topology
 
     best = next((r for r in entry["rows"] if r["status"] in FEASIBLE), None)
     settings = stage_settings(plan, record, entry["stage"])

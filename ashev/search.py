@@ -330,7 +330,7 @@ def genome_evaluator(space: DesignSpace, cycle: str, *, grid=None, controls=None
     """``evaluate(genome, at=None)``: the Table 6.1 score of a genome on a cycle (as a screening
     stage), at the factors ``scales`` updated by ``at`` (instance -> factor; absent instances
     ignored)."""
-    from .screen import StageSpec, evaluate_point, stage_task
+    from .screening import StageSpec, evaluate_point, stage_task
     from .genome import topology_dict
 
     stage = StageSpec(name="search", cycle=cycle, grid=dict(grid or {}), controls=dict(controls or {}))

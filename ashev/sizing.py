@@ -10,7 +10,7 @@ maximum number of iterations. With the thesis's start 1, step 0.5 and tolerance 
 land on multiples of 1/8, as in Table 7.2.
 
 It is written as ask/tell so that many searches share one pool of workers and every
-evaluation is stored as it finishes (:mod:`ashev.screen`); ready-made optimisers (pymoo's
+evaluation is stored as it finishes (:mod:`ashev.screening`); ready-made optimisers (pymoo's
 pattern search) do not hand their points out that way. Evaluations are cached by point, so a
 revisited point costs nothing.
 """

@@ -38,7 +38,7 @@ import numpy as np
 
 from .dp import DPOptions, Problem
 from .errors import InputError
-from .run import state_penalty_weights
+from .runner import state_penalty_weights
 from .table import LookupTable
 
 

@@ -42,7 +42,7 @@ from ashev import dp as dp_module
 from ashev.cycles import load_cycle
 from ashev.dp import DPOptions, Problem, Step
 from ashev.dp_kernel import BIG, LIMIT
-from ashev.run import state_penalty_weights
+from ashev.runner import state_penalty_weights
 from ashev.table import build_table
 from ashev_std.thesis import thesis_spec
 

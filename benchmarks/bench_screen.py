@@ -13,7 +13,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from ashev.screen import load_plan, screen
+from ashev.screening import load_plan, screen
 from ashev.store import Store
 
 

@@ -15,7 +15,7 @@ from __future__ import annotations
 import argparse
 
 import ashev
-from ashev.run import run
+from ashev.runner import run
 
 COSTS_OFF = {"engine": {"start_fuel_g": 0}, "gearbox": {"shift_cost_g": 0}}
 

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import ashev
 from ashev.genome import load_space, topology_dict
-from ashev.run import run
+from ashev.runner import run
 from ashev.sizing import SizingSpec, size
 
 CYCLE = "pngv_hwfet"

@@ -19,7 +19,7 @@ os.environ.setdefault("ASHEV_DISABLE_PLUGIN_AUTOLOAD", "0")  # the plugins' topo
 
 from ashev.assembly import assemble  # noqa: E402
 from ashev.plugins import default_registry  # noqa: E402
-from ashev.run import dp_bytes, dp_options, resolve_cycle  # noqa: E402
+from ashev.runner import dp_bytes, dp_options, resolve_cycle  # noqa: E402
 from ashev.table import (DEFAULT_MAX_MEMORY, control_specs_on, table_bytes, table_width,  # noqa: E402
                          topology_grid_settings)
 from ashev.topology import load_topology  # noqa: E402
@@ -59,7 +59,7 @@ def main() -> None:
             cells.append(f"{cycle} {table / GB:.2f}/{full / GB:.2f}/{dp / GB:.2f}")
         print(f"{topology.name:24s} " + "  ".join(cells), flush=True)
     for name in args.plans:
-        from ashev.screen import load_plan, stage_topology
+        from ashev.screening import load_plan, stage_topology
 
         plan = load_plan(name)
         for stage in plan.spec.stages:

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import ashev
 from ashev.plugins import default_registry
-from ashev.run import run
+from ashev.runner import run
 
 CYCLES = ("udds", "hwfet")
 

@@ -19,7 +19,7 @@ from ashev.assembly import assemble
 from ashev.cycles import load_cycle
 from ashev.errors import InputError
 from ashev.diagnosis import binding_summary, diagnose_steps, format_diagnosis
-from ashev.screen import stage_settings, stage_topology
+from ashev.screening import stage_settings, stage_topology
 from ashev.store import Store
 from ashev.table import build_table, grid_settings
 

@@ -12,7 +12,7 @@ from ashev.cli import main
 from ashev.cycles import load_cycle
 from ashev.genome import check_genome, enumerate_genomes, load_space
 from ashev.errors import InputError
-from ashev.run import run
+from ashev.runner import run
 from ashev.topology import requirements_with
 
 from support import REPO

@@ -7,7 +7,7 @@ import pytest
 
 import ashev
 from ashev.diagnosis import binding_summary, diagnose_steps, format_diagnosis
-from ashev.run import MISSING_ENTRIES, run
+from ashev.runner import MISSING_ENTRIES, run
 
 
 @pytest.fixture(scope="module")

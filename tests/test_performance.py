@@ -80,7 +80,7 @@ def _series_with(write_yaml, **values):
 
 
 def test_a_requirement_not_met_is_a_named_status_with_a_failing_score(write_yaml):
-    from ashev.run import FAIL_VALUE, run
+    from ashev.runner import FAIL_VALUE, run
 
     from ashev.cycles import load_cycle
 
@@ -119,7 +119,7 @@ def test_a_sizing_optimum_on_a_bound_is_named():
 
 
 def test_a_screening_stage_with_requirements_keeps_only_the_designs_that_meet_them(tmp_path):
-    from ashev.screen import load_plan, screen
+    from ashev.screening import load_plan, screen
     from ashev.store import Store
 
     text = """name: req
@@ -144,7 +144,7 @@ stages:
 
 
 def test_a_stage_requirement_is_checked_when_the_plan_is_read(tmp_path):
-    from ashev.screen import load_plan
+    from ashev.screening import load_plan
 
     path = tmp_path / "bad.yaml"
     path.write_text("name: bad\nspace: thesis\nstages:\n  - {name: a, cycle: hwfet, requirements: {top_speed_kmh: -3}}\n")
@@ -154,7 +154,7 @@ def test_a_stage_requirement_is_checked_when_the_plan_is_read(tmp_path):
 
 
 def test_the_thesis_plan_has_a_variant_with_requirements_instead_of_pngv():
-    from ashev.screen import load_plan
+    from ashev.screening import load_plan
 
     thesis, variant = load_plan("thesis").spec, load_plan("thesis_requirements").spec
     assert [s.cycle for s in thesis.stages][1:] == ["pngv", "pngv", "pngv_hwfet"]

@@ -11,7 +11,7 @@ import json
 
 import pytest
 
-from ashev.run import run
+from ashev.runner import run
 
 from support import REPO
 

@@ -13,7 +13,7 @@ import pytest
 
 from ashev.cli import main
 from ashev.errors import InputError
-from ashev.screen import load_plan, screen
+from ashev.screening import load_plan, screen
 from ashev.sizing import PatternSearch, SizingSpec, size
 from ashev.store import Store
 

@@ -8,7 +8,7 @@ import pytest
 import ashev
 from ashev.cli import main
 from ashev.cycles import load_cycle
-from ashev.run import PASS, run
+from ashev.runner import PASS, run
 from ashev_std.measured import row as epa_row
 
 from support import PRIUS_2022_BODY, REPO, prius_2022_with

@@ -173,7 +173,7 @@ def _signed_pct(value: float | None, reference: float) -> float | None:
 def _replay(topology, optimal, combos):
     """A rule's controls evaluated on the optimum's own model and table: ``run(..., controls=...)``
     would build the same table a second time."""
-    from ashev.run import FAIL_VALUE, dp_options, replay
+    from ashev.runner import FAIL_VALUE, dp_options, replay
     from ashev.strategies import controls_from_combinations
 
     table = optimal.table
@@ -185,7 +185,7 @@ def evaluate(validation: Validation, name: str, test: str, *, grid: int = 201,
              values: dict[tuple[str, str], float] | None = None, rule: bool = True,
              rows: list[dict[str, str]] | None = None) -> dict[str, Any]:
     """One vehicle on one test: measured, DP and rule fuel [g], scores and signed errors [%]."""
-    from ashev.run import dp_options, run
+    from ashev.runner import dp_options, run
     from ashev.strategies import adaptive_ecms
 
     entry = validation.plan.vehicles[name]
@@ -318,7 +318,7 @@ def tune_rule(validation: Validation, vehicle: str, *, grid: int = 201,
     """The adaptive rule's (factor, gain) for ``vehicle``'s class, chosen on the rule cycle (never a
     scored test, and no measurement): the pair with the lowest SOC-corrected score among the
     charge-sustaining ECMS factor there times ``RULE_FACTORS`` and ``RULE_GAINS``."""
-    from ashev.run import dp_options, run
+    from ashev.runner import dp_options, run
     from ashev.strategies import adaptive_ecms, ecms
 
     topology = vehicle_topology(validation, vehicle)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import ashev
-from ashev.run import run
+from ashev.runner import run
 from ashev.plugins import default_registry
 
 

@@ -16,7 +16,7 @@ from ashev.cycles import load_cycle
 from ashev.dp import DPOptions, all_state_specs, change_costs, solve
 from ashev.dp_grid import GridProblem
 from ashev.plugins import default_registry
-from ashev.run import run, state_penalty_weights
+from ashev.runner import run, state_penalty_weights
 from ashev.table import build_table, grid_settings
 from ashev_std.thesis import thesis_spec
 

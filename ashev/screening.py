@@ -25,7 +25,7 @@ from tqdm import tqdm
 
 from .component import InputModel
 from .errors import InputError
-from .run import StateGrid
+from .runner import StateGrid
 from .sizing import PatternSearch, SizingSpec
 from .table import control_setting
 from .topology import RequirementsSpec
@@ -227,7 +227,7 @@ def stage_settings(plan: str, record: dict | None, stage: str):
 
 def evaluate_point(task: dict[str, Any]) -> dict[str, Any]:
     """Size one topology at one point and score it: the unit of work of a screen."""
-    from .run import run
+    from .runner import run
 
     start = time.perf_counter()
     result = run(task_topology(task), task["cycle"], grid=task.get("grid") or None, skip_unknown=True)

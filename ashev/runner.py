@@ -53,7 +53,29 @@ REQUIREMENT_NOT_MET = "requirement_not_met"  # the topology's stated performance
 
 @dataclass
 class RunResult:
-    """Everything ``ashev run`` reports; ``to_json()`` gives the documented keys."""
+    """Everything ``ashev run`` reports; ``to_json()`` gives the documented keys.
+
+    Attributes
+    ----------
+    status
+        ``pass``, ``soc_off_target``, ``missing_entries``, ``no_solution`` or
+        ``requirement_not_met`` (``docs/dp.md``).
+    score
+        Fuel [g] plus the terminal penalty when the run passes; a failing value otherwise.
+    costs
+        The cycle's totals: ``fuel_g``, ``fuel_l_per_100km`` and the components' other costs.
+    states
+        ``{state: {"initial": x0, "final": xT}}``.
+    series
+        One array per quantity, one value per step (its start for time, means over the step
+        for the cycle's speed): the cycle (``time_s``, ``speed_m_per_s``, ``grade``), every
+        driver and variable of the model, the states, events. :meth:`units` gives their units,
+        :meth:`to_dataframe` a table of them with the final state.
+    energy_kwh
+        The energy audit: where the fuel's energy went (``docs/dp.md``).
+    model, table
+        The assembled :class:`~ashev.Model` and its lookup table, for further analysis.
+    """
 
     topology: str
     cycle: str
@@ -106,6 +128,37 @@ class RunResult:
             writer.writerow(names)
             for row in rows:
                 writer.writerow([f"{v:.10g}" for v in row])
+
+    def units(self) -> dict[str, str]:
+        """The unit of every series (``"N*m"``, ``"rad/s"``, ``"g/s"``; ``"-"`` for none)."""
+        from .units import series_units
+
+        return series_units(self.model, self.series) if self.model is not None else {}
+
+    def to_dataframe(self):
+        """The time series as a pandas DataFrame, one row per step, the unit in each column's
+        name (``"ice.shaft.torque [N*m]"``, ``"time [s]"``: the step's start). A last row at the
+        cycle's end time holds the final state (the other columns NaN there), so that every
+        state column runs from its initial to its final value.
+
+        Raises
+        ------
+        ValueError
+            Where the run has no trajectory (``status`` ``missing_entries`` or ``no_solution``).
+        """
+        import pandas as pd
+
+        from .units import column_name
+
+        if not self.series:
+            raise ValueError(f"the run has no trajectory (status {self.status}): {self.message}")
+        units = self.units()
+        frame = pd.DataFrame({column_name(n, units[n]): np.asarray(v, dtype=float) for n, v in self.series.items()})
+        end = {column_name("time_s", "s"): float(self.series["time_s"][-1]) + (self.table.dt_s if self.table else 1.0)}
+        for name, values in self.states.items():
+            if name in self.series:
+                end[column_name(name, units[name])] = values["final"]
+        return pd.concat([frame, pd.DataFrame([end])], ignore_index=True)
 
     def summary(self) -> str:
         lines = [f"topology: {self.topology}", f"cycle: {self.cycle} ({self.distance_km:.3f} km)",
