@@ -7,6 +7,7 @@ no traceback.
 from __future__ import annotations
 
 import json
+import re
 import sys
 from typing import Any
 
@@ -115,7 +116,7 @@ def _grid_option(values: tuple[str, ...], option: str = "--grid") -> dict[str, i
     grid = {}
     for item in values:
         name, sep, points = item.partition("=")
-        if not sep or not points.strip().isdigit():
+        if not sep or not re.fullmatch(r"[0-9]+", points.strip()):  # ASCII: "²".isdigit() holds, int("²") fails
             raise InputError(f"expected NAME=N, e.g. bat.soc=2001, got {item!r}", field=option)
         grid[name.strip()] = int(points)
     return grid

@@ -131,6 +131,7 @@ def test_bad_dp_and_control_settings_are_one_line(write_yaml, capsys, section, f
 @pytest.mark.parametrize("argv, words", [
     (["run", "series", "--variant", "warp"], ["--variant", "warp"]),
     (["run", "series", "--grid", "bat.soc=2"], ["--grid"]),
+    (["run", "series", "--grid", "bat.soc=\u00b2"], ["--grid", "expected NAME=N"]),  # "²".isdigit() holds
     (["run", "series", "--accessory-w", "nan"], ["--accessory-w", "finite"]),
     (["size", "series", "--initial-step", "0"], ["--initial-step"]),
     (["size", "series", "--max-iterations", "0"], ["--max-iterations"]),

@@ -413,7 +413,8 @@ def test_mutated_plans_run_or_are_refused_in_one_line(server, workdir, scale):
 
 # -- command-line options -------------------------------------------------------------------
 OPTION_VALUES = {
-    "run": [("--grid", ["bat.soc=0", "bat.soc=nan", "bat.soc=1e9", "bat.soc=true", "flux=51", "bat.soc"]),
+    "run": [("--grid", ["bat.soc=0", "bat.soc=nan", "bat.soc=1e9", "bat.soc=true", "flux=51", "bat.soc",
+                     "bat.soc=\u00b2", "bat.soc=\u0661\u0660\u0661"]),
             ("--accessory-w", ["nan", "-5", "inf", "lots"]), ("--variant", ["warp"]),
             ("--max-memory", ["0", "-1GB", "lots"]), ("--cycle", ["nowhere", "5"]),
             ("--json", ["/nonexistent/result.json", "/proc/result.json"]), ("--csv", ["/nonexistent/x.csv"]),
