@@ -436,6 +436,8 @@ def size_command(topology, genome, space_ref, cycle_name, variables, bounds, tol
     grids = _grid_option(grid)
     requirements = requirements_with(base.spec.requirements, require)
     template = base.spec.model_dump()
+    if template.get("genome"):  # a genome's nodes come from its space again, its instances adjust it
+        template.pop("nodes")
     template["requirements"] = (requirements.model_dump() if requirements is not None and requirements_use == "constrain"
                                 else None)
 

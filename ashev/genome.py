@@ -32,28 +32,34 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterator, Mapping
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
 
+from .component import InputModel
 from .errors import InputError
 from .plugins import Registry, default_registry
 from .ports import PortRef
 from .yamlio import read_yaml, validated
 
 
-class DomainSpec(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+MAX_NODES = 16  # nodes of one domain's matrix at most: the enumeration grows as its partitions
 
-    nodes: int = Field(ge=1)
+
+class DomainSpec(InputModel):
+    nodes: int = Field(ge=1, le=MAX_NODES)
     columns: list[str]
-    voltage_v: float | None = None
+    voltage_v: float | None = Field(None, gt=0)
 
 
-class SpaceSpec(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+class SpaceInstance(InputModel):
+    component: str
+    scale: float = Field(1.0, gt=0, le=100)
+    overrides: dict[str, Any] = {}
 
+
+class SpaceSpec(InputModel):
     name: str | None = None
     description: str = ""
-    instances: dict[str, dict[str, Any]]
+    instances: dict[str, SpaceInstance]
     domains: dict[str, DomainSpec]
     required: list[str] = []
     first: str | None = None
@@ -147,10 +153,10 @@ def space_from_dict(data: Any, *, source: str | None = None, registry: Registry 
     catalogue = load_catalogue(registry)
     components = {}
     for name, inst in spec.instances.items():
-        component = inst.get("component") if isinstance(inst, Mapping) else None
-        if component not in catalogue:
-            raise InputError(f"unknown catalogue entry {component!r}", file=source, field=f"instances.{name}.component")
-        components[name] = build_component(catalogue[component], registry, name, overrides=inst.get("overrides", {}),
+        if inst.component not in catalogue:
+            raise InputError(f"unknown catalogue entry {inst.component!r}", file=source,
+                             field=f"instances.{name}.component")
+        components[name] = build_component(catalogue[inst.component], registry, name, overrides=inst.overrides,
                                            file=source, where=f"instances.{name}")
     columns: dict[str, list[Column]] = {}
     ports_of: dict[str, list[Column]] = {name: [] for name in components}
@@ -180,6 +186,7 @@ def space_from_dict(data: Any, *, source: str | None = None, registry: Registry 
         for name in getattr(spec, key):
             if name not in components:
                 raise InputError(f"unknown instance {name!r}", file=source, field=key)
+    _check_named_ports(spec, components, {c.dotted for cols in columns.values() for c in cols}, fixed, source)
     # Transmissions: owners (an instance, or a group the fixed nodes join) with two or more
     # ports in one domain.
     joined = _joined_groups(spec, ports_of)
@@ -218,6 +225,27 @@ def _joined_groups(spec: SpaceSpec, ports_of: Mapping[str, list[Column]]) -> dic
         if name in parent:
             groups.setdefault(root(name), []).append(name)
     return {name: "+".join(members) for members in groups.values() if len(members) >= 2 for name in members}
+
+
+def _check_named_ports(spec: SpaceSpec, components: Mapping[str, Any], columns: set[str], fixed: set[str],
+                       source: str | None) -> None:
+    """Every port the space names outside its columns exists: ``attach`` (a port onto another
+    instance's), ``labels``, ``fast_ports``; ``output`` is an instance; no column is fixed too."""
+    ports = {f"{name}.{p.name}" for name, component in components.items() for p in component.ports}
+    for port, anchor in spec.attach.items():
+        for text, where in ((port, f"attach.{port}"), (anchor, f"attach.{port}")):
+            if text not in ports:
+                raise InputError(f"unknown port {text!r}", file=source, field=where)
+        if port.partition(".")[0] == anchor.partition(".")[0]:
+            raise InputError("a port is attached to another instance's port", file=source, field=f"attach.{port}")
+    for key in ("labels", "fast_ports"):
+        for text in getattr(spec, key):
+            if text not in ports:
+                raise InputError(f"unknown port {text!r}", file=source, field=f"{key}.{text}")
+    if spec.output is not None and spec.output not in components:
+        raise InputError(f"unknown instance {spec.output!r}", file=source, field="output")
+    for text in sorted(columns & fixed):
+        raise InputError(f"port {text!r} is both a column and on a fixed node", file=source, field="fixed_nodes")
 
 
 def _space_port(components: Mapping[str, Any], text: Any, domain: str, source: str | None, where: str) -> Column:
@@ -411,7 +439,7 @@ def topology_dict(space: DesignSpace, genome: str, *, file: str | None = None,
     names = [n for n in space.spec.instances if n in present or n in attached]
     spec_instances = {}
     for name in names:
-        entry = dict(space.spec.instances[name])
+        entry = space.spec.instances[name].model_dump(exclude_unset=True)
         entry.update((instances or {}).get(name, {}))
         spec_instances[name] = entry
     nodes: dict[str, list[Any]] = {}

@@ -116,7 +116,7 @@ class TopologySpec(BaseModel):
     genome: str | None = None
     space: str | None = None
     controls: dict[str, Any] = {}
-    cycle: Any = None
+    cycle: str | None = None  # a cycle's name or file
     dp: dict[str, Any] = {}
     requirements: RequirementsSpec | None = None
     published: PublishedPerformance | None = None  # the modelled car's published figures, beside ashev performance's
@@ -262,6 +262,11 @@ def _expand_genome(data: Mapping[str, Any], file: str | None, registry: Registry
     if not isinstance(genome, str):
         raise InputError("a genome is a string of 0 and 1 (quote it in YAML)", file=file, field="genome")
     space_ref = data.get("space")
+    if space_ref is not None and not isinstance(space_ref, str):
+        raise InputError("a design space's name or file", file=file, field="space")
+    adjustments = data.get("instances") or {}
+    if not isinstance(adjustments, Mapping) or not all(isinstance(v, Mapping) for v in adjustments.values()):
+        raise InputError("a mapping of instance names to {scale, overrides}", file=file, field="instances")
     if space_ref and file and ("/" in str(space_ref) or str(space_ref).endswith(".yaml")):
         space_ref = str(Path(file).parent / space_ref)
     space = load_space(space_ref, registry=registry)

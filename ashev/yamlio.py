@@ -75,7 +75,10 @@ def _line(mark) -> str:
 def parse_yaml(text: str, *, file: str | Path | None = None) -> Any:
     """YAML text as Python data, safely: no tags that build objects, no key written twice,
     bounded nesting and alias expansion. Every YAML file ashev reads goes through here."""
-    loader = _Loader(text)
+    try:
+        loader = _Loader(text)
+    except yaml.YAMLError as exc:  # a control character or NUL, found as the reader starts
+        raise InputError(f"malformed YAML: {getattr(exc, 'reason', exc)}", file=file) from None
     try:
         node = loader.get_single_node()
         if node is None:
