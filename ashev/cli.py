@@ -7,8 +7,10 @@ no traceback.
 from __future__ import annotations
 
 import json
+import math
 import re
 import sys
+from pathlib import Path
 from typing import Any
 
 import click
@@ -18,7 +20,9 @@ from .plugins import default_registry
 
 
 def _emit_json(data: Any) -> None:
-    click.echo(json.dumps(data, indent=2, sort_keys=False))
+    from .outputs import json_safe
+
+    click.echo(json.dumps(json_safe(data), indent=2, sort_keys=False, allow_nan=False))
 
 
 @click.group()
@@ -112,11 +116,14 @@ def table_command(topology: str, cycle_name: str, as_json: bool) -> None:
         click.echo(f"{key}: {value}")
 
 
+MAX_SCALE = 100.0  # the largest scale factor an instance takes (InstanceSpec)
+
+
 def _grid_option(values: tuple[str, ...], option: str = "--grid") -> dict[str, int]:
     grid = {}
     for item in values:
         name, sep, points = item.partition("=")
-        if not sep or not re.fullmatch(r"[0-9]+", points.strip()):  # ASCII: "²".isdigit() holds, int("²") fails
+        if not sep or not re.fullmatch(r"[0-9]{1,9}", points.strip()):  # ASCII: "²".isdigit() holds, int("²") fails
             raise InputError(f"expected NAME=N, e.g. bat.soc=2001, got {item!r}", field=option)
         grid[name.strip()] = int(points)
     return grid
@@ -140,25 +147,24 @@ def search_command(space_ref, cycle_name, budget, seed, grid, points, sizes, siz
     from .genome import load_space, parse_genome
     from .search import SizeRange, evolve, genome_evaluator
 
+    from .runner import check_state_grid
+    from .screening import check_space_settings
+
     space = load_space(space_ref)
     load_cycle(cycle_name)  # a bad cycle fails before any work
     controls = _grid_option(points, "--points")
-    for control in controls:  # names the search will look for in every genome's model
-        instance, _, rest = control.partition(".")
-        if instance not in space.spec.instances or not rest:
-            raise InputError(f"{control!r} is not a control of an instance of the {space.name!r} space "
-                             f"(instances: {', '.join(space.spec.instances)})", field="--points")
+    grids = check_state_grid(_grid_option(grid), "--grid")
+    check_space_settings(space, grids, controls, file=None, grid_field="--grid", controls_field="--points")
     size_range = None
     if sizes:
-        names = tuple(n for n in sizes.split(",") if n)
+        names = tuple(dict.fromkeys(n for n in sizes.split(",") if n))
         unknown = [n for n in names if n not in space.spec.instances]
         if unknown:
             raise InputError(f"{unknown[0]!r} is not an instance of the {space.name!r} space", field="--sizes")
-        (low,), (high,) = _bounds_option(size_bounds, 1)
-        if not 0 < low <= high:
-            raise InputError("bounds must be positive with LOW <= HIGH", field="--size-bounds")
+        _scalable(names, space.components, "--sizes")
+        (low,), (high,) = _bounds_option(size_bounds, 1, "--size-bounds")
         size_range = SizeRange(names, low, high)
-    evaluate = genome_evaluator(space, cycle_name, grid=_grid_option(grid), controls=controls)
+    evaluate = genome_evaluator(space, cycle_name, grid=grids, controls=controls)
     result = evolve(space, evaluate, budget=budget, seed=seed, sizes=size_range)
     partition = parse_genome(space, result.best_genome)
     click.echo(f"best: {result.best_genome}  {classify(space, partition)}  {name(space, partition)}")
@@ -250,11 +256,12 @@ def _memory_option(command):
 def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_out, csv_out, plot_dir, accessory_w,
                 variant) -> None:
     """Optimal energy management of TOPOLOGY (or --genome) over a cycle by dynamic programming."""
-    from .outputs import check_file, check_folder, kept_on_failure, write_text
+    from .outputs import check_file, check_folder, json_safe, kept_on_failure, write_text
     from .runner import run
 
-    check_file(json_out, "--json")
-    check_file(csv_out, "--csv")
+    inputs = (topology, controls, cycle_name if cycle_name and Path(cycle_name).is_file() else None)
+    check_file(json_out, "--json", inputs=inputs)
+    check_file(csv_out, "--csv", inputs=(*inputs, json_out))
     check_folder(plot_dir, "--plot")
     _finite_option(accessory_w, "--accessory-w", minimum=0.0)
     result = run(
@@ -266,7 +273,7 @@ def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_ou
     else:
         click.echo(result.summary())
         if json_out:
-            write_text(json_out, json.dumps(result.to_json(), indent=2), "--json")
+            write_text(json_out, json.dumps(json_safe(result.to_json()), indent=2, allow_nan=False), "--json")
     kept = "the run's summary is above" if json_out != "-" else "the run's JSON is above"
     if csv_out:
         with kept_on_failure(csv_out, "--csv", kept):
@@ -293,14 +300,14 @@ def rule_command(topology: str, cycle_name: str | None, strategy: str, factor: f
                  out: str) -> None:
     """Write the controls of a causal rule (replay them with ashev run --controls)."""
     from .assembly import assemble
-    from .outputs import check_file
+    from .outputs import check_file, kept_on_failure
     from .runner import dp_options, resolve_cycle
     from .strategies import (adaptive_ecms, check_adaptive_settings, controls_from_combinations, ecms, thermostat,
                              write_controls)
     from .table import build_table, topology_grid_settings
     from .topology import load_topology
 
-    check_file(out, "--out")
+    check_file(out, "--out", stdout=False, inputs=(topology, cycle_name))
     if strategy == "aecms" and factor is None:
         raise InputError("the adaptive rule needs its equivalence factor, fixed in advance", field="--factor")
     if strategy == "aecms":
@@ -320,7 +327,8 @@ def rule_command(topology: str, cycle_name: str | None, strategy: str, factor: f
     else:
         combos, final = thermostat(table, dp_options(topo))
         detail = ""
-    write_controls(out, cycle.time_s, controls_from_combinations(table, combos))
+    with kept_on_failure(out, "--out", "nothing is written; rerun with another file"):
+        write_controls(out, cycle.time_s, controls_from_combinations(table, combos))
     click.echo(f"wrote {out}: {strategy}, {detail}final state {final:.5f}")
 
 
@@ -384,17 +392,28 @@ def _finite_option(value: float | None, option: str, *, minimum: float | None = 
         raise InputError(f"must be at least {minimum:g}, got {value:g}", field=option)
 
 
-def _bounds_option(text: str | None, n: int) -> tuple[list[float], list[float]]:
+def _bounds_option(text: str | None, n: int, option: str = "--bounds") -> tuple[list[float], list[float]]:
     if not text:
         return [0.5] * n, [2.0] * n
     try:
         pairs = [tuple(float(v) for v in item.split(":")) for item in text.split(",")]
     except ValueError:
-        raise InputError(f"expected LOW:HIGH (one pair, or one per variable), got {text!r}", field="--bounds") from None
+        raise InputError(f"expected LOW:HIGH (one pair, or one per variable), got {text!r}", field=option) from None
     if any(len(p) != 2 for p in pairs) or len(pairs) not in (1, n):
-        raise InputError(f"expected LOW:HIGH (one pair, or one per variable), got {text!r}", field="--bounds")
+        raise InputError(f"expected LOW:HIGH (one pair, or one per variable), got {text!r}", field=option)
     pairs = pairs * n if len(pairs) == 1 else pairs
+    for low, high in pairs:  # scale factors, as an instance's scale: finite, positive, at most 100
+        if not (math.isfinite(low) and math.isfinite(high) and 0 < low <= high <= MAX_SCALE):
+            raise InputError(f"bounds are scale factors with 0 < LOW <= HIGH <= {MAX_SCALE:g}, got {text!r}",
+                             field=option)
     return [p[0] for p in pairs], [p[1] for p in pairs]
+
+
+def _scalable(names, components, option: str) -> None:
+    """Each sized instance is one whose component type scales (a body or a brake does not)."""
+    for name in names:
+        if not getattr(components[name], "scalable", False):
+            raise InputError(f"{name!r} is a {type(components[name]).type_name}, which does not scale", field=option)
 
 
 @cli.command("size")
@@ -427,9 +446,10 @@ def size_command(topology, genome, space_ref, cycle_name, variables, bounds, tol
     _finite_option(tolerance, "--tolerance")
     _finite_option(initial_step, "--initial-step")
     base = _topology_argument(topology, genome, space_ref)
-    present = [v for v in variables.split(",") if v and v in base.instances]
+    present = list(dict.fromkeys(v for v in variables.split(",") if v and v in base.instances))  # each once
     if not present:
         raise InputError(f"none of {variables!r} is an instance of the topology", field="--vars")
+    _scalable(present, base.instances, "--vars")
     lower, upper = _bounds_option(bounds, len(present))
     spec = SizingSpec(present, lower, upper, tolerance=tolerance, max_iterations=max_iterations,
                       initial_step=initial_step, complete_poll=complete_poll)

@@ -8,6 +8,7 @@ not write instead, then reports the failure as an input error.
 
 from __future__ import annotations
 
+import math
 import os
 import re
 import sys
@@ -18,20 +19,32 @@ from pathlib import Path
 from .errors import InputError
 
 
-def check_file(path: str | os.PathLike | None, option: str) -> None:
-    """``path`` can be created or overwritten as a file (``-``, standard output, always can).
+def check_file(path: str | os.PathLike | None, option: str, *, stdout: bool = True,
+               inputs: tuple = ()) -> None:
+    """``path`` can be created or overwritten as a file (``-`` is standard output where
+    ``stdout``); it is none of the command's ``inputs`` (files it reads or writes besides).
 
     The check opens the file (and removes it again if it made it): permissions alone do not
     say what a special file system (``/proc``) or a full disk will allow."""
-    if path is None or str(path) == "-":
+    if path is None or (str(path) == "-" and stdout):
         return
     text = str(path)
     if not text.strip():
         raise InputError("needs a file name", field=option)
+    if text == "-":
+        raise InputError("writes a file; '-' (standard output) is not one here", field=option)
     target = Path(text)
+    try:
+        resolved = target.resolve()
+    except (RuntimeError, OSError) as exc:  # a symlink loop
+        raise InputError(f"cannot be resolved ({exc})", file=target, field=option) from None
+    for other in inputs:
+        if other is not None and str(other) != "-" and _same(resolved, other):
+            raise InputError(f"is also {other}, which this command reads or writes; give another name", file=target,
+                             field=option)
     if target.is_dir():
         raise InputError("is a folder; give a file name", file=target, field=option)
-    parent = target.resolve().parent
+    parent = resolved.parent
     if not parent.is_dir():
         raise InputError(f"its folder {parent} does not exist", file=target, field=option)
     existed = target.exists()
@@ -43,6 +56,24 @@ def check_file(path: str | os.PathLike | None, option: str) -> None:
         raise InputError(f"{what} ({exc.strerror})", file=target, field=option) from None
     if not existed:
         target.unlink()
+
+
+def _same(resolved: Path, other) -> bool:
+    try:
+        return resolved == Path(other).resolve()
+    except (RuntimeError, OSError):
+        return False
+
+
+def json_safe(data):
+    """``data`` with NaN and infinities as ``None`` (JSON has neither; Python would write NaN)."""
+    if isinstance(data, float) and not math.isfinite(data):
+        return None
+    if isinstance(data, dict):
+        return {k: json_safe(v) for k, v in data.items()}
+    if isinstance(data, (list, tuple)):
+        return [json_safe(v) for v in data]
+    return data
 
 
 def check_folder(path: str | os.PathLike | None, option: str) -> None:

@@ -21,6 +21,7 @@ stores (``3600 * Q * V_nom`` for a battery) and ``LHV`` the fuel's lower heating
 from __future__ import annotations
 
 import csv
+import math
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -270,6 +271,15 @@ class DPSettings(InputModel):
     variant: str | None = None
 
 
+def check_state_grid(grid: Mapping[str, int] | None, field: str) -> dict[str, int]:
+    """A grid given outside a file (``--grid``, a Python call) by the same rule as ``dp.grid``:
+    a count of points, not 101.0 or true."""
+    try:
+        return dict(TypeAdapter(StateGrid).validate_python(dict(grid or {}), strict=True))
+    except ValidationError as exc:
+        raise validation_error(exc, file=None, prefix=field) from None
+
+
 def dp_options(topology: Topology, grid: Mapping[str, int] | None = None, **overrides) -> dynamic_programme.DPOptions:
     """DP settings: defaults, then the topology's ``dp:`` section, then explicit arguments;
     every state named is a continuous state of the model, every value within its window, and a
@@ -289,10 +299,7 @@ def dp_options(topology: Topology, grid: Mapping[str, int] | None = None, **over
             raise InputError(f"unknown variant {variant!r} (variants of this model's states: "
                              f"{', '.join(variants) or 'none'})", file=topology.source if where == "dp.variant" else None,
                              field=where)
-    try:  # the command line's --grid, by the same rule as dp.grid
-        TypeAdapter(StateGrid).validate_python(dict(grid or {}), strict=True)  # a count, not 101.0 or true
-    except ValidationError as exc:
-        raise validation_error(exc, file=None, prefix="--grid") from None
+    check_state_grid(grid, "--grid")
     if isinstance(settings.tolerance, Mapping):
         tolerance, tolerances = dynamic_programme.DPOptions.tolerance, dict(settings.tolerance)
     else:
@@ -573,31 +580,54 @@ def evaluate_series(model: Model, cycle: Cycle, values: dict[str, np.ndarray], s
 
 # -- replay -----------------------------------------------------------------------------------
 def read_controls(path: str | Path, model: Model, steps: int) -> dict[str, np.ndarray]:
-    """A control sequence from CSV: one column per control (its dotted name), one row per step."""
+    """A control sequence from CSV: one column per control (its dotted name), one row per step.
+    Values are finite decimals; a discrete control's are among its choices (a gear's ratios, a
+    mode's index)."""
+    from .cycles import DECIMAL
+
     path = Path(path)
     try:
-        with open(path, newline="", encoding="utf-8") as handle:
+        with open(path, newline="", encoding="utf-8-sig") as handle:
             rows = [r for r in csv.reader(line for line in handle if not line.startswith("#"))]
     except FileNotFoundError:
         raise InputError("file not found", file=path) from None
+    except IsADirectoryError:
+        raise InputError("is a folder, not a control file", file=path) from None
+    except UnicodeDecodeError as exc:
+        raise InputError(f"is not UTF-8 text (byte {exc.object[exc.start]:#04x} at offset {exc.start})",
+                         file=path) from None
+    except (OSError, csv.Error) as exc:
+        raise InputError(f"cannot be read as CSV: {getattr(exc, 'strerror', None) or exc}", file=path) from None
     if not rows:
         raise InputError("empty control file", file=path)
     header = [h.strip() for h in rows[0]]
+    repeated = sorted({h for h in header if header.count(h) > 1})
+    if repeated:
+        raise InputError("column repeated in the header", file=path, field=repeated[0])
     automatic = cycle_decided_controls(model)
     missing = [c for c in model.controls if c not in header and c not in automatic]
     if missing:
         raise InputError(f"missing control column(s) {', '.join(missing)}", file=path, field="header")
     if len(rows) - 1 != steps:
         raise InputError(f"expected {steps} rows of controls (one per step), found {len(rows) - 1}", file=path)
+    specs = model.control_specs()
     values = {}
     for name in model.controls:
         if name not in header:
             continue  # decided by the cycle (filled in by replay)
         column = header.index(name)
-        try:
-            values[name] = np.array([float(r[column]) for r in rows[1:]])
-        except (ValueError, IndexError):
-            raise InputError("non-numeric or missing value", file=path, field=name) from None
+        column_values = []
+        for number, row in enumerate(rows[1:], start=2):
+            cell = row[column].strip() if column < len(row) else ""
+            value = float(cell) if DECIMAL.fullmatch(cell) else math.nan
+            if not math.isfinite(value):
+                raise InputError(f"row {number}: {cell!r} is not a finite number", file=path, field=name)
+            choices = specs[name].choices if specs[name].discrete else None
+            if choices is not None and not any(abs(value - c) <= 1e-9 * max(1.0, abs(c)) for c in choices):
+                raise InputError(f"row {number}: {cell!r} is not one of {name}'s choices "
+                                 f"({', '.join(f'{c:g}' for c in choices)})", file=path, field=name)
+            column_values.append(value)
+        values[name] = np.array(column_values)
     return values
 
 

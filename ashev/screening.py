@@ -110,7 +110,8 @@ def load_plan(path: str | Path) -> Plan:
             if var not in names:
                 raise InputError(f"unknown variable {var!r} (instances of the space: {', '.join(sorted(names))})",
                                  file=path, field=f"{where}.vars")
-        _check_stage_grids(stage, space, path, where)
+        check_space_settings(space, stage.grid, stage.controls, file=str(path), grid_field=f"{where}.grid",
+                             controls_field=f"{where}.controls")
         if stage.keep == "best" and stage.best is None:
             raise InputError("keep: best needs 'best: N'", file=path, field=f"{where}.best")
     genomes = spec.genomes if spec.genomes is not None else list(enumerate_genomes(space))
@@ -135,25 +136,26 @@ def load_plan(path: str | Path) -> Plan:
     return Plan(spec.name or path.stem, spec, str(path), space, genomes, references)
 
 
-def _check_stage_grids(stage: StageSpec, space, path: Path, where: str) -> None:
-    """A stage's ``grid`` names continuous states and its ``controls`` controls that some
-    instance of the space declares, each setting of the right form."""
+def check_space_settings(space, grid, controls, *, file: str | None, grid_field: str, controls_field: str) -> None:
+    """Grids set for every design of a space (a plan's stage, ``ashev search``): ``grid`` names
+    continuous states and ``controls`` controls that some instance of the space declares, each
+    setting of the right form."""
     states = {}
-    controls = {}
+    known = {}
     for name, component in space.components.items():
         states.update({component.dotted(s.name): s for s in component.states() if not s.discrete})
-        controls.update({component.dotted(c.variable): c.discrete for c in component.controls()})
+        known.update({component.dotted(c.variable): c.discrete for c in component.controls()})
         if component.modes:
-            controls[component.dotted("mode")] = True
-    for name in stage.grid:
+            known[component.dotted("mode")] = True
+    for name in grid:
         if name not in states:
             raise InputError(f"unknown continuous state {name!r} (states of the space: {', '.join(sorted(states))})",
-                             file=path, field=f"{where}.grid.{name}")
-    for name, value in stage.controls.items():
-        if name not in controls:
-            raise InputError(f"unknown control {name!r} (controls of the space: {', '.join(sorted(controls))})",
-                             file=path, field=f"{where}.controls.{name}")
-        control_setting(value, discrete=controls[name], file=str(path), where=f"{where}.controls.{name}")
+                             file=file, field=f"{grid_field}.{name}")
+    for name, value in controls.items():
+        if name not in known:
+            raise InputError(f"unknown control {name!r} (controls of the space: {', '.join(sorted(known))})",
+                             file=file, field=f"{controls_field}.{name}")
+        control_setting(value, discrete=known[name], file=file, where=f"{controls_field}.{name}")
 
 
 # -- one evaluation (runs in a worker) -------------------------------------------------------
@@ -218,11 +220,13 @@ def stage_settings(plan: str, record: dict | None, stage: str):
             record = plan_record(load_plan(plan).spec)
         except InputError:
             return None
-    found = [s for s in record["stages"] if s["name"] == stage]
+    found = [s for s in record["stages"] if s.get("name") == stage]
     if not found:
-        known = ", ".join(s["name"] for s in record["stages"])
+        known = ", ".join(str(s.get("name")) for s in record["stages"])
         raise InputError(f"plan {plan!r} has no stage {stage!r} (its stages: {known})", field="stage")
-    return load_space(record["space"]), StageSpec(**found[0])
+    where = f"the stored plan {plan!r}"
+    return load_space(record.get("space")), validated(found[0], StageSpec, file=where, what="a stage",
+                                                      prefix=f"stages.{stage}")
 
 
 def evaluate_point(task: dict[str, Any]) -> dict[str, Any]:
@@ -241,6 +245,7 @@ def evaluate_point(task: dict[str, Any]) -> dict[str, Any]:
     }
 
 
+SCHEDULER_TIMEOUT_S = "20s"  # how long a screen waits for its Dask scheduler to answer
 ELSEWHERE_POLL_S = 0.05  # how often a screen looks for the results another screen on its store claimed
 
 
@@ -272,7 +277,10 @@ class DaskExecutor:
     def __init__(self, address):
         from distributed import Client
 
-        self.client = address if hasattr(address, "submit") else Client(address)
+        try:
+            self.client = address if hasattr(address, "submit") else Client(address, timeout=SCHEDULER_TIMEOUT_S)
+        except (OSError, TimeoutError, ValueError) as exc:
+            raise InputError(f"no Dask scheduler answers at {address!r} ({exc})", field="--scheduler") from None
         self.owned = not hasattr(address, "submit")
         workers = self.client.scheduler_info().get("workers", {})
         self.capacity = max(1, sum(w.get("nthreads", 1) for w in workers.values()))

@@ -80,6 +80,11 @@ def _expected_tables() -> dict[str, list[str]]:
         memory.close()
 
 
+def _number(value: Any) -> bool:
+    """A stored score or scale: a real number (a failed design's score may be large, or inf)."""
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and value == value
+
+
 def digest(data: Any) -> str:
     """A stable hash of JSON-able data (sorted keys, floats as written by repr)."""
     return hashlib.sha256(json.dumps(data, sort_keys=True, default=repr).encode()).hexdigest()
@@ -192,9 +197,27 @@ class Store:
         with self.connection:
             self.connection.execute("DELETE FROM claims WHERE owner = ?", (self.owner,))
 
+    def _tampered(self, what: str) -> InputError:
+        return InputError(f"holds a damaged or edited row ({what}); it is left as it is", file=str(self.path),
+                          field="--db")
+
+    def _json(self, text: Any, kind: type, what: str) -> Any:
+        try:
+            value = json.loads(text)
+        except (TypeError, ValueError):
+            raise self._tampered(what) from None
+        if not isinstance(value, kind):
+            raise self._tampered(what)
+        return value
+
     def get(self, key: str) -> dict[str, Any] | None:
         row = self.connection.execute("SELECT result FROM evaluations WHERE key = ?", (key,)).fetchone()
-        return json.loads(row[0]) if row else None
+        if not row:
+            return None
+        result = self._json(row[0], dict, f"evaluation {key[:12]}")
+        if not isinstance(result.get("status"), str) or not _number(result.get("score")):
+            raise self._tampered(f"evaluation {key[:12]}")
+        return result
 
     def put(self, key: str, plan: str, stage: str, genome: str, scales: dict, cycle: str, result: dict) -> None:
         """Store an evaluation and drop its claim, in one transaction."""
@@ -221,7 +244,12 @@ class Store:
 
     def get_plan(self, name: str) -> dict | None:
         row = self.connection.execute("SELECT spec FROM plans WHERE name = ?", (name,)).fetchone()
-        return json.loads(row[0]) if row else None
+        if not row:
+            return None
+        plan = self._json(row[0], dict, f"plan {name!r}")
+        if not isinstance(plan.get("stages"), list) or not all(isinstance(s, dict) for s in plan["stages"]):
+            raise self._tampered(f"plan {name!r}")
+        return plan
 
     def stage_rows(self, plan: str | None = None) -> list[dict[str, Any]]:
         query = "SELECT plan, stage, genome, status, score, scales, evaluations, passed, class, name FROM stage_results"
@@ -230,7 +258,13 @@ class Store:
         out = []
         for row in rows:
             record = dict(zip(keys, row))
-            record["scales"] = json.loads(record["scales"])
+            what = f"stage {record['stage']!r} of design {record['genome']!r}"
+            record["scales"] = self._json(record["scales"], dict, what)
+            if not (all(isinstance(k, str) and _number(v) for k, v in record["scales"].items())
+                    and all(isinstance(record[k], str) for k in ("plan", "stage", "genome", "status"))
+                    and all(record[k] is None or isinstance(record[k], str) for k in ("class", "name"))
+                    and _number(record["score"]) and isinstance(record["evaluations"], int)):
+                raise self._tampered(what)
             record["passed"] = bool(record["passed"])
             out.append(record)
         return out

@@ -38,6 +38,7 @@ class GridSetting:
 
 
 MAX_CONTROL_POINTS = 100_001  # a control's grid points at most (as a state's): a grid is allocated
+MAX_CONTROL_BOUND = 1e9  # |lower|, |upper| at most: far beyond any torque or speed, short of overflow
 
 
 def control_setting(value: Any, *, discrete: bool, file: str | None, where: str) -> GridSetting:
@@ -59,8 +60,12 @@ def control_setting(value: Any, *, discrete: bool, file: str | None, where: str)
     for bound in ("lower", "upper"):
         if bound in value and (isinstance(value[bound], bool) or not isinstance(value[bound], (int, float))):
             raise InputError("must be a number", file=file, field=f"{where}.{bound}")
-        if bound in value and not math.isfinite(value[bound]):
-            raise InputError("must be a finite number", file=file, field=f"{where}.{bound}")
+        if bound in value and not (math.isfinite(value[bound]) and abs(value[bound]) <= MAX_CONTROL_BOUND):
+            raise InputError(f"must be a finite number within +-{MAX_CONTROL_BOUND:g}", file=file,
+                             field=f"{where}.{bound}")
+    if discrete and ("lower" in value or "upper" in value):
+        raise InputError("a discrete control takes all its choices; lower and upper cannot be set", file=file,
+                         field=where)
     if "lower" in value and "upper" in value and not value["lower"] < value["upper"]:
         raise InputError("needs lower < upper", file=file, field=where)
     return GridSetting(points, value.get("lower"), value.get("upper"))
@@ -83,7 +88,11 @@ def grid_settings(
         if name not in specs:
             known = ", ".join(specs) or "none"
             raise InputError(f"unknown control {name!r} (controls of this model: {known})", file=file, field=where)
-        settings[name] = control_setting(value, discrete=specs[name].discrete, file=file, where=where)
+        setting = settings[name] = control_setting(value, discrete=specs[name].discrete, file=file, where=where)
+        applied = with_grid_setting(specs[name], setting)
+        if not specs[name].discrete and not applied.lower < applied.upper:
+            raise InputError(f"needs lower < upper (here {applied.lower:g} and {applied.upper:g}, the other one "
+                             "the control's own)", file=file, field=where)
     return settings
 
 

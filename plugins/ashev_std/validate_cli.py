@@ -68,8 +68,11 @@ def validate_command(vehicles, tests, grid, json_out, plot_dir, fit, tune_rules)
         bar.close()
     result = {"records": records, "summary": summary(records),
               "calibration": validation.calibration.model_dump(), "training": validation.plan.training}
+    from ashev.outputs import json_safe
+
+    result = json_safe(result)  # JSON has no NaN
     if json_out == "-":
-        click.echo(json.dumps(result, indent=2))
+        click.echo(json.dumps(result, indent=2, allow_nan=False))
     else:
         click.echo(format_table(records, result["summary"]))
         if json_out:
