@@ -12,6 +12,7 @@ Inside sympy expressions the dots are written ``__`` so that ``sympy.sympify`` p
 
 from __future__ import annotations
 
+import collections.abc
 import typing
 from dataclasses import dataclass, field
 from decimal import Decimal
@@ -274,6 +275,26 @@ def _admits_bool(annotation: Any) -> bool:
     return any(_admits_bool(arg) for arg in typing.get_args(annotation))
 
 
+def _admits_str(annotation: Any) -> bool:
+    """Whether a field's type takes text anywhere a value goes (a mapping's keys aside)."""
+    if annotation is str or annotation is Any:
+        return True
+    origin, args = typing.get_origin(annotation), typing.get_args(annotation)
+    if origin is typing.Literal:
+        return any(isinstance(a, str) for a in args)
+    if origin in (dict, Mapping, collections.abc.Mapping) and len(args) == 2:
+        return _admits_str(args[1])
+    return any(_admits_str(arg) for arg in args)
+
+
+def _holds_str(value: Any) -> bool:
+    if isinstance(value, str):
+        return True
+    if isinstance(value, Mapping):
+        return any(_holds_str(v) for v in value.values())
+    return isinstance(value, (list, tuple)) and any(_holds_str(v) for v in value)
+
+
 def _is_model(annotation: Any) -> bool:
     if isinstance(annotation, type) and issubclass(annotation, BaseModel):
         return True
@@ -286,6 +307,13 @@ def _holds_bool(value: Any) -> bool:
     if isinstance(value, Mapping):
         return any(_holds_bool(v) for v in value.values())
     return isinstance(value, (list, tuple)) and any(_holds_bool(v) for v in value)
+
+
+def _first_str(value: Any) -> str:
+    if isinstance(value, str):
+        return value
+    items = value.values() if isinstance(value, Mapping) else value
+    return next(_first_str(v) for v in items if _holds_str(v))
 
 
 class InputModel(BaseModel):
@@ -301,6 +329,10 @@ class InputModel(BaseModel):
         if not _admits_bool(annotation) and not _is_model(annotation) and _holds_bool(value):
             raise ValueError("a boolean is not a number" if not isinstance(value, (list, tuple))
                              else "holds a boolean where numbers are expected")
+        if annotation in (bool, typing.Optional[bool]) and value is not None and not isinstance(value, bool):
+            raise ValueError("expected true or false")
+        if not _admits_str(annotation) and not _is_model(annotation) and _holds_str(value):
+            raise ValueError(f"a text ({_first_str(value)!r}) is not a number; write the number without quotes")
         return value
 
 

@@ -43,6 +43,14 @@ JOINT_TOLERANCE_M_PER_S = 1e-3
 # is almost certainly a percentage or an angle written by mistake.
 MAX_GRADE = 1.0
 
+# A drive cycle of a road vehicle: at most 1,000,000 steps (278 h at 1 Hz), steps of at most a
+# minute, speeds below 150 m/s (540 km/h). Beyond them a file is a mistake, and its arrays and
+# tables would exhaust memory before any check of the table's size could run.
+MAX_STEPS = 1_000_000
+MAX_STEP_S = 60.0
+MAX_SPEED_M_PER_S = 150.0
+MAX_NESTING = 16  # compositions that refer to compositions, at most this deep
+
 # A number as a data file writes it: ASCII digits, optional sign, point and exponent.
 DECIMAL = re.compile(r"[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?")
 
@@ -123,6 +131,12 @@ class Cycle:
             )
         if np.any(self.speed_m_per_s < 0):
             raise InputError("speed must not be negative", file=self.source, field="speed_m_per_s")
+        if np.any(self.speed_m_per_s > MAX_SPEED_M_PER_S):
+            raise InputError(f"speeds above {MAX_SPEED_M_PER_S:g} m/s are no road vehicle's", file=self.source,
+                             field="speed_m_per_s")
+        if steps[0] > MAX_STEP_S or len(steps) > MAX_STEPS:
+            raise InputError(f"a cycle has at most {MAX_STEPS:,} steps of at most {MAX_STEP_S:g} s (here "
+                             f"{len(steps):,} of {steps[0]:g} s)", file=self.source, field="time_s")
 
     @property
     def dt_s(self) -> float:
@@ -333,6 +347,8 @@ def _load_file(path: Path, registry: Registry | None, chain: tuple[Path, ...]) -
         raise InputError("file not found", file=path)
     if suffix == ".csv":
         return _read_csv(path)
+    if len(chain) >= MAX_NESTING:
+        raise InputError(f"compositions refer to compositions more than {MAX_NESTING} deep", file=path)
     return _read_composition(path, registry, (*chain, path.resolve()))
 
 
@@ -511,6 +527,8 @@ def _read_composition(path: Path, registry: Registry | None, chain: tuple[Path, 
             piece_speed, piece_grade = _window_segment(segment, path, where, step, registry, chain)
         else:
             piece_speed, piece_grade = _trace_segment(segment, path, where, step)
+        if sum(len(s) for s in speed) + len(piece_speed) > MAX_STEPS + 1:
+            raise InputError(f"the segments add up to more than {MAX_STEPS:,} steps", file=path, field=where)
         if speed:
             before, after = speed[-1][-1], piece_speed[0]
             if abs(before - after) > JOINT_TOLERANCE_M_PER_S:
@@ -645,6 +663,9 @@ def _trace_segment(
         times.append(t)
         speeds.append(v / KMH_PER_M_PER_S)
         grades.append(g)
+    if times[-1] / step > MAX_STEPS or step > MAX_STEP_S:
+        raise InputError(f"a cycle has at most {MAX_STEPS:,} steps of at most {MAX_STEP_S:g} s (this trace: "
+                         f"{times[-1]:g} s in steps of {step:g} s)", file=path, field=f"{where}.points")
     if not _is_step_multiple(times[-1], step):
         raise InputError(
             f"the trace lasts {times[-1]:g} s, not a whole number of {step:g} s steps",

@@ -60,9 +60,7 @@ class StageSpec(InputModel):
         return self
 
 
-class PlanSpec(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-
+class PlanSpec(InputModel):
     name: str | None = None
     description: str = ""
     space: str = "thesis"
@@ -100,8 +98,13 @@ def load_plan(path: str | Path) -> Plan:
     except InputError as exc:
         raise exc.located(file=path, field="space") from None
     names = set(space.ports_of) | set(space.spec.instances)
+    if not spec.stages:
+        raise InputError("a plan needs at least one stage", file=path, field="stages")
     for i, stage in enumerate(spec.stages):
         where = f"stages[{i}]"
+        if [s.name for s in spec.stages].index(stage.name) != i:
+            raise InputError(f"stage name {stage.name!r} is used twice (results are stored by it)", file=path,
+                             field=f"{where}.name")
         try:
             load_cycle(stage.cycle)
         except InputError as exc:
@@ -114,12 +117,14 @@ def load_plan(path: str | Path) -> Plan:
                              controls_field=f"{where}.controls")
         if stage.keep == "best" and stage.best is None:
             raise InputError("keep: best needs 'best: N'", file=path, field=f"{where}.best")
-    genomes = spec.genomes if spec.genomes is not None else list(enumerate_genomes(space))
+    genomes = list(spec.genomes) if spec.genomes is not None else list(enumerate_genomes(space))
     for k, genome in enumerate(genomes):
         try:
             check_genome(space, genome)
         except InputError as exc:
             raise InputError(exc.message, file=path, field=f"genomes[{k}]") from None
+        if genomes.index(genome) != k:
+            raise InputError(f"genome {genome!r} is listed twice", file=path, field=f"genomes[{k}]")
     references = {}
     for label, ref in spec.references.items():
         if set(ref) <= {"0", "1"}:
@@ -133,6 +138,9 @@ def load_plan(path: str | Path) -> Plan:
     for genome in references.values():
         if genome not in genomes:
             genomes.append(genome)
+    if not genomes:
+        raise InputError("the plan has no design to screen (no genomes and no references)", file=path,
+                         field="genomes")
     return Plan(spec.name or path.stem, spec, str(path), space, genomes, references)
 
 

@@ -337,6 +337,9 @@ def _resolve_nodes(spec: TopologySpec, instances: dict[str, Component], file: st
     return nodes
 
 
+MAX_NODE_VALUE = 1e6  # a node's fixed across value (V, rad/s, m/s) and load (W) at most
+
+
 def _node_fields(raw: Any, domain, default_name: str, file: str | None, where: str):
     across_field = domain.across_field
     if isinstance(raw, list):
@@ -363,6 +366,11 @@ def _node_fields(raw: Any, domain, default_name: str, file: str | None, where: s
             if key == across_field and value is not None and value <= 0 and domain.across_positive:
                 raise InputError(f"must be positive: the {domain.across} of a {domain.name} node", file=file,
                                  field=f"{where}.{key}")
+            if value is not None and abs(value) > MAX_NODE_VALUE:
+                raise InputError(f"must lie within +-{MAX_NODE_VALUE:g}", file=file, field=f"{where}.{key}")
+            if key == "load_w" and value is not None and value < 0:
+                raise InputError("a load draws power: it is not negative (a source would give energy for free)",
+                                 file=file, field=f"{where}.{key}")
             values.append(None if value is None else float(value))
         return name, raw["ports"], values[0], values[1]
     raise InputError("a node is a list of ports or a mapping with 'ports'", file=file, field=where)

@@ -56,8 +56,8 @@ class BatteryParameters(ComponentParameters):
         columns = (self.module_ocv_v, self.module_discharge_resistance_ohm, self.module_charge_resistance_ohm)
         if n < 2 or any(len(c) != n for c in columns):
             raise ValueError("soc, module_ocv_v and the resistances need the same length (at least 2)")
-        if np.any(np.diff(self.soc) <= 0):
-            raise ValueError("soc must increase")
+        if np.any(np.diff(self.soc) <= 0) or self.soc[0] < 0 or self.soc[-1] > 1:
+            raise ValueError("soc must increase, within [0, 1]")
         if not self.soc_min <= self.soc_initial <= self.soc_max or self.soc_min >= self.soc_max:
             raise ValueError("need soc_min <= soc_initial <= soc_max, with soc_min < soc_max")
         if min(self.module_ocv_v) <= 0:
@@ -66,6 +66,11 @@ class BatteryParameters(ComponentParameters):
             raise ValueError("module resistances are positive (the equivalent circuit divides by them)")
         if self.module_min_voltage_v >= self.module_max_voltage_v:
             raise ValueError("need module_min_voltage_v < module_max_voltage_v")
+        window = np.interp([self.soc_min, self.soc_max], self.soc, self.module_ocv_v)
+        if not (self.module_min_voltage_v < window.min() and window.max() < self.module_max_voltage_v):
+            raise ValueError(f"the open-circuit voltage over the SOC window ({window.min():.4g}-{window.max():.4g} V "
+                             "per module) must lie inside [module_min_voltage_v, module_max_voltage_v]: the pack "
+                             "could neither charge nor discharge")
         return self
 
 
