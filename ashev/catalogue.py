@@ -21,6 +21,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Iterable
 
+from numpy.linalg import LinAlgError
 from pydantic import BaseModel, ConfigDict, ValidationError
 
 from .component import Component
@@ -185,7 +186,18 @@ def build_component(
     if scale != 1.0 and not cls.scalable:
         raise InputError(f"a {entry.type} does not scale; remove 'scale' (or change its parameters with 'overrides')",
                          file=file, field=f"{where}.scale" if where else "scale")
-    return cls(name, params, scale)
+    try:
+        component = cls(name, params, scale)
+        component.prepare()
+        return component
+    except (ArithmeticError, ValueError, TypeError, LinAlgError) as exc:
+        # The model's fields passed, but together they describe nothing the component can use
+        # (a flat full-load curve to fit, axes scaled to overflow).
+        file_, field_ = (file, f"{where}.overrides" if where else "overrides") if overrides else (entry.path,
+                                                                                                    "parameters")
+        raise InputError(f"these parameters give no usable {entry.type} ({type(exc).__name__}: "
+                         f"{str(exc).splitlines()[0] if str(exc) else 'invalid values'})", file=file_,
+                         field=field_) from None
 
 
 def _entry_alone_is_valid(cls, entry: CatalogueEntry) -> bool:

@@ -384,6 +384,11 @@ class Component:
         self.parameters = parameters
         self.scale = float(scale)
 
+    def prepare(self) -> None:
+        """Build what the parameters describe (fitted maps, tables) now, so that fields that are
+        each valid but together describe nothing usable fail as the topology is read, in one
+        line naming them. Default: nothing to build."""
+
     # -- naming ---------------------------------------------------------------------------
     def dotted(self, local: str) -> str:
         """``"shaft.torque"`` -> ``"ice.shaft.torque"``."""

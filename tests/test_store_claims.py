@@ -59,11 +59,11 @@ def test_a_store_from_before_claims_opens_and_keeps_its_results(tmp_path):
     db = tmp_path / "old.db"
     connection = sqlite3.connect(db)
     connection.executescript(SCHEMA.split("CREATE TABLE IF NOT EXISTS claims")[0])
-    connection.execute("INSERT INTO plans VALUES ('p', '{}')")
+    connection.execute("""INSERT INTO plans VALUES ('p', '{"space": "thesis", "stages": []}')""")
     connection.commit()
     connection.close()
     store = Store(db)
-    assert store.get_plan("p") == {} and store.claim("k")
+    assert store.get_plan("p") == {"space": "thesis", "stages": []} and store.claim("k")
 
 
 def test_two_screens_on_one_store_evaluate_each_design_once(tmp_path):

@@ -55,14 +55,14 @@ class EfficiencyMap(InputModel):
 class ElectricMachineParameters(ComponentParameters):
     efficiency_map: EfficiencyMap
     envelope: Curve  # continuous torque magnitude against speed magnitude, source units
-    torque_factor: float = Field(1.0, gt=0)
-    speed_factor: float = Field(1.0, gt=0)
+    torque_factor: float = Field(1.0, ge=0.01, le=100)
+    speed_factor: float = Field(1.0, ge=0.01, le=100)
     max_speed_rpm: float = Field(gt=0, description="speed rating after axis scaling")
     mass_kg: float = Field(ge=0)
     peak_efficiency: float | None = Field(None, gt=0, lt=1,
                                           description="scale the map's losses so its best measured cell is this")
-    torque_points: int = Field(21, ge=2)
-    speed_points: int = Field(21, ge=2)
+    torque_points: int = Field(21, ge=2, le=1001)
+    speed_points: int = Field(21, ge=2, le=1001)
 
 
 MODES = {"motoring": 1.0, "generating": -1.0}  # sign of torque * speed
@@ -133,6 +133,9 @@ class ElectricMachine(Component):
         Port("shaft", "rotational", "rotor shaft"),
         Port("terminal", "electrical", "DC terminal of machine and inverter"),
     )
+
+    def prepare(self) -> None:
+        self.map  # the fits: a curve or map they cannot fit fails here, as the topology is read
 
     @cached_property
     def map(self) -> MachineMap:

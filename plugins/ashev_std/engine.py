@@ -58,6 +58,8 @@ class FuelMap(InputModel):
         negative = [v for row in self.fuel_g_per_s for v in row if v < 0]
         if negative:
             raise ValueError(f"fuel_map: fuel rates are never negative; found {negative[0]:g} g/s")
+        if not any(v > 0 for row in self.fuel_g_per_s for v in row):
+            raise ValueError("fuel_map: an engine burns fuel somewhere on its map (every rate is 0)")
         return self
 
 
@@ -65,8 +67,8 @@ class EngineParameters(ComponentParameters):
     fuel_map: FuelMap
     full_load: Curve
     closed_throttle_torque_nm: float = Field(le=0)
-    speed_factor: float = Field(1.0, gt=0, description="map speed axis scaling (ADVISOR style)")
-    torque_factor: float = Field(1.0, gt=0, description="map torque axis scaling (ADVISOR style)")
+    speed_factor: float = Field(1.0, ge=0.01, le=100, description="map speed axis scaling (ADVISOR style)")
+    torque_factor: float = Field(1.0, ge=0.01, le=100, description="map torque axis scaling (ADVISOR style)")
     lhv_kj_per_g: float = Field(gt=0)
     fuel_density_g_per_l: float = Field(gt=0)
     mass_kg: float = Field(ge=0)
@@ -76,8 +78,8 @@ class EngineParameters(ComponentParameters):
                                          description="multiplies the fuel at zero torque (friction, pumping) of each speed")
     peak_efficiency: float | None = Field(None, gt=0, lt=0.6,
                                           description="scale the map's fuel so its best brake thermal efficiency is this")
-    torque_points: int = Field(21, ge=2)
-    speed_points: int = Field(21, ge=2)
+    torque_points: int = Field(21, ge=2, le=1001)
+    speed_points: int = Field(21, ge=2, le=1001)
 
 
 class EngineMap:
@@ -148,6 +150,9 @@ class Engine(Component):
     description = "Internal combustion engine: fuel rate from an interpolated, scaled fuel map"
     Parameters = EngineParameters
     ports = (Port("shaft", "rotational", "crankshaft"),)
+
+    def prepare(self) -> None:
+        self.map  # the fits: a curve or map they cannot fit fails here, as the topology is read
 
     @cached_property
     def map(self) -> EngineMap:
