@@ -224,6 +224,8 @@ def _topology_argument(topology, genome, space_ref):
         return topology_from_dict({"genome": genome, "space": space_ref}, source="--genome")
     if topology is None:
         raise InputError("give a topology file or --genome STRING", field="TOPOLOGY")
+    if space_ref is not None:
+        raise InputError("--space goes with --genome (a topology file names its own space)", field="--space")
     return load_topology(topology)
 
 
@@ -278,6 +280,9 @@ def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_ou
     if csv_out:
         with kept_on_failure(csv_out, "--csv", kept):
             result.write_csv(csv_out)
+    if plot_dir and not result.series:
+        raise InputError(f"no plots: the run has no trajectory (status {result.status}); its summary is above",
+                         field="--plot")
     if plot_dir:
         from .plots import write_plots
 

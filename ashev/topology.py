@@ -216,6 +216,9 @@ def topology_from_dict(
         raise InputError("a topology must be a mapping with 'instances' and 'nodes'", file=file)
     if isinstance(data, Mapping) and data.get("genome") is not None:
         data = _expand_genome(data, file, registry)
+    elif isinstance(data, Mapping) and data.get("space") is not None:
+        raise InputError("'space' goes with 'genome' (a topology with nodes needs no space)", file=file,
+                         field="space")
     try:
         spec = TopologySpec.model_validate(data)
     except ValidationError as exc:

@@ -216,3 +216,85 @@ def test_names_from_a_store_or_a_file_stay_inside_their_folder():
     for hostile in ("../../etc/passwd", "best_a/b", "..", "/abs"):
         name = safe_name(hostile)
         assert "/" not in name and not name.startswith(".")
+
+
+# -- found by an attack of several hundred inputs (each was a traceback or a silent acceptance) --
+POWERSPLIT = Path(ashev.load_topology("powersplit").source).read_text(encoding="utf-8")
+
+
+@pytest.mark.parametrize("text, field, words", [
+    ("name: x\x07\ninstances: {}\n", None, "malformed YAML"),
+    (SERIES + "cycle: 5\n", "cycle", "valid string"),
+    ("genome: '101010000010000100000101000000000000111'\ninstances: {ice: 5}\n", "instances", "mapping"),
+    ("genome: '101010000010000100000101000000000000111'\nspace: [thesis]\n", "space", "design space"),
+    (SERIES + "space: thesis\n", "space", "goes with 'genome'"),
+    (POWERSPLIT + "controls:\n  ice.shaft.torque: {lower: -1.0e+308, upper: 1.0e+308}\n",
+     "controls.ice.shaft.torque.lower", "within"),
+    (POWERSPLIT + "controls:\n  ice.shaft.speed: {lower: 1000000}\n", "controls.ice.shaft.speed", "lower < upper"),
+    (POWERSPLIT + "controls:\n  ice.mode: {lower: 0, upper: 1}\n", "controls.ice.mode", "discrete"),
+    (POWERSPLIT.replace("ports: [em.terminal, gen.terminal, bat.terminal]",
+                        "ports: [em.terminal, gen.terminal, bat.terminal], load_w: -3000"),
+     "load_w", "not negative"),
+    (POWERSPLIT.replace("ice: {component: engine_57kw}", "ice: {component: engine_57kw, overrides: {full_load: "
+                        "{speeds_rpm: [1000, 2000, 3000, 4000], torques_nm: [1, 1, 1, 1]}}}"),
+     "instances.ice.overrides", "no usable engine"),
+    (POWERSPLIT.replace("ice: {component: engine_57kw}", "ice: {component: engine_57kw, scale: '1.5'}"),
+     "instances.ice.scale", "is not a number"),
+])
+def test_attack_findings_in_topologies_are_one_line(write_yaml, capsys, text, field, words):
+    path = write_yaml(text)
+    refused(["run", path, "--cycle", "hwfet_start", "--grid", "bat.soc=51"], capsys, path, *([field] if field else []),
+            words)
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["search", "thesis", "--cycle", "us06_segment", "--budget", "2", "--grid", "bat.soc=2"], ["--grid"]),
+    (["search", "thesis", "--cycle", "us06_segment", "--budget", "2", "--points", "ice.nope=5"], ["--points"]),
+    (["size", "series", "--vars", "body"], ["--vars", "does not scale"]),
+    (["size", "series", "--bounds", "nan:2"], ["--bounds"]),
+    (["size", "series", "--bounds", "0.5:inf"], ["--bounds"]),
+    (["run", "series", "--space", "awd"], ["--space"]),
+    (["rule", "series", "--out", "-"], ["--out", "standard output"]),
+    (["run", "series", "--grid", "bat.soc=" + "9" * 5000], ["--grid"]),
+])
+def test_attack_findings_in_options_are_one_line(capsys, argv, words):
+    refused(argv, capsys, *words)
+
+
+def test_an_output_that_is_an_input_is_refused(write_yaml, capsys):
+    path = write_yaml(SERIES)
+    before = path.read_text()
+    refused(["run", path, "--json", path], capsys, "--json", "reads or writes")
+    assert path.read_text() == before
+
+
+def test_a_long_composition_is_refused_before_it_is_sampled(tmp_path, capsys):
+    path = tmp_path / "long.yaml"
+    path.write_text("segments: [{points: [[0, 0], [1.0e+9, 10]]}]\n", encoding="utf-8")
+    refused(["run", "series", "--cycle", path], capsys, path, "segments[0].points", "1,000,000 steps")
+
+
+def test_replayed_controls_outside_their_choices_are_refused(tmp_path, capsys):
+    controls = tmp_path / "controls.csv"
+    assert main(["rule", "powersplit", "--cycle", "hwfet_start", "--out", controls]) == 0
+    capsys.readouterr()
+    lines = controls.read_text().splitlines()
+    header = lines[0].split(",") if not lines[0].startswith("#") else lines[1].split(",")
+    column = header.index("ice.mode")
+    rows = [line.split(",") for line in lines if not line.startswith("#")]
+    rows[3][column] = "7"
+    controls.write_text("\n".join(",".join(r) for r in rows) + "\n")
+    refused(["run", "powersplit", "--cycle", "hwfet_start", "--controls", controls], capsys, controls, "ice.mode",
+            "choices")
+
+
+def test_a_damaged_store_row_is_one_line_and_left_as_it_is(tmp_path, capsys):
+    db = tmp_path / "quick.db"
+    assert main(["screen", "quick", "--db", db]) == 0
+    connection = sqlite3.connect(db)
+    connection.execute("UPDATE stage_results SET scales = '{bad'")
+    connection.commit()
+    connection.close()
+    before = db.read_bytes()
+    refused(["results", db], capsys, db, "damaged or edited")
+    assert db.read_bytes() == before
