@@ -14,6 +14,7 @@ A topology whose table already misses entries is scored without running the DP.
 from __future__ import annotations
 
 import os
+import sys
 import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
@@ -168,12 +169,16 @@ def check_space_settings(space, grid, controls, *, file: str | None, grid_field:
 
 # -- one evaluation (runs in a worker) -------------------------------------------------------
 def _init_worker() -> None:
-    """One compute thread per worker: the pool, not numba, uses the cores. The environment
-    variable comes too late where the spawned worker imported numba with ``__main__`` (``python
-    -m ashev``): ``set_num_threads`` still applies. Without it, two screens side by side took
-    14 s per evaluation instead of 0.2 s (numba's threads of four processes on two cores)."""
-    os.environ["NUMBA_NUM_THREADS"] = "1"
+    """One compute thread per worker: the pool, not numba, uses the cores. A spawned worker has
+    imported numba already (this function's module imports the DP), so the environment variable
+    would come too late, and changing it then makes numba refuse its next compilation ("cannot
+    set NUMBA_NUM_THREADS ... once the threads have been launched"): ``set_num_threads`` is the
+    way. Without it, two screens side by side took 14 s per evaluation instead of 0.2 s (four
+    processes' numba threads on two cores)."""
     os.environ.setdefault("OMP_NUM_THREADS", "1")
+    if "numba" not in sys.modules:
+        os.environ["NUMBA_NUM_THREADS"] = "1"
+        return
     import numba
 
     numba.set_num_threads(1)
