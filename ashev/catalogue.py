@@ -25,7 +25,7 @@ from numpy.linalg import LinAlgError
 from pydantic import BaseModel, ConfigDict, ValidationError
 
 from .component import Component
-from .errors import InputError
+from .errors import InputError, with_article
 from .plugins import Registry
 from .yamlio import read_yaml, validated, validation_error
 
@@ -184,7 +184,7 @@ def build_component(
             raise validation_error(exc, file=file, prefix=f"{where}.overrides" if where else "overrides") from None
         raise validation_error(exc, file=entry.inherited.get(key, entry.path), prefix="parameters") from None
     if scale != 1.0 and not cls.scalable:
-        raise InputError(f"a {entry.type} does not scale; remove 'scale' (or change its parameters with 'overrides')",
+        raise InputError(f"{with_article(entry.type)} does not scale; remove 'scale' (or change its parameters with 'overrides')",
                          file=file, field=f"{where}.scale" if where else "scale")
     try:
         component = cls(name, params, scale)

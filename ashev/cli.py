@@ -15,7 +15,7 @@ from typing import Any
 
 import click
 
-from .errors import AshevError, InputError
+from .errors import AshevError, InputError, with_article
 from .plugins import default_registry
 
 
@@ -25,7 +25,7 @@ def _emit_json(data: Any) -> None:
     click.echo(json.dumps(json_safe(data), indent=2, sort_keys=False, allow_nan=False))
 
 
-@click.group()
+@click.group(context_settings={"show_default": True})
 @click.version_option(package_name="ashev")
 def cli() -> None:
     """ashev: design hybrid-electric powertrains automatically."""
@@ -102,18 +102,22 @@ def cycles_command(as_json: bool) -> None:
 
 @cli.command("table")
 @click.argument("topology")
-@click.option("--cycle", "cycle_name", required=True, help="Cycle name or file.")
+@click.option("--cycle", "cycle_name", default=None, help="Cycle name or file (default: the topology's, else hwfet).")
+@click.option("--points", "points", multiple=True, metavar="CONTROL=N",
+              help="Grid points of a control over the topology's, e.g. ice.shaft.torque=41.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON.")
-def table_command(topology: str, cycle_name: str, as_json: bool) -> None:
-    """Build the vehicle state lookup table of TOPOLOGY over a cycle and summarise it."""
+def table_command(topology: str, cycle_name: str | None, points, as_json: bool) -> None:
+    """Build the vehicle state lookup table of TOPOLOGY (a file, or a shipped topology's name) over a
+    cycle and summarise it."""
+    import yaml
+
     from .report import table_report
 
-    summary = table_report(topology, cycle_name)
+    summary = table_report(topology, cycle_name, _grid_option(points, "--points"))
     if as_json:
         _emit_json(summary)
         return
-    for key, value in summary.items():
-        click.echo(f"{key}: {value}")
+    click.echo(yaml.safe_dump(summary, sort_keys=False).rstrip())
 
 
 MAX_SCALE = 100.0  # the largest scale factor an instance takes (InstanceSpec)
@@ -254,9 +258,11 @@ def _memory_option(command):
 @click.option("--plot", "plot_dir", default=None, type=click.Path(), help="Write PNG plots into this directory.")
 @click.option("--accessory-w", "accessory_w", default=None, type=float, help="Constant accessory load on the bus [W].")
 @click.option("--variant", default=None, help="Alternative state transition, e.g. 'nominal' (thesis: fixed voltage).")
+@click.option("--points", "points", multiple=True, metavar="CONTROL=N",
+              help="Grid points of a control over the topology's, e.g. ice.shaft.torque=41.")
 @_memory_option
 def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_out, csv_out, plot_dir, accessory_w,
-                variant) -> None:
+                variant, points) -> None:
     """Optimal energy management of TOPOLOGY (or --genome) over a cycle by dynamic programming."""
     from .outputs import check_file, check_folder, json_safe, kept_on_failure, write_text
     from .runner import run
@@ -268,7 +274,7 @@ def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_ou
     _finite_option(accessory_w, "--accessory-w", minimum=0.0)
     result = run(
         _topology_argument(topology, genome, space_ref), cycle_name, grid=_grid_option(grid), controls=controls, accessory_w=accessory_w,
-        variant=variant, progress=sys.stderr.isatty(),
+        variant=variant, progress=sys.stderr.isatty(), points=_grid_option(points, "--points"),
     )
     if json_out == "-":
         _emit_json(result.to_json())
@@ -418,7 +424,7 @@ def _scalable(names, components, option: str) -> None:
     """Each sized instance is one whose component type scales (a body or a brake does not)."""
     for name in names:
         if not getattr(components[name], "scalable", False):
-            raise InputError(f"{name!r} is a {type(components[name]).type_name}, which does not scale", field=option)
+            raise InputError(f"{name!r} is {with_article(type(components[name]).type_name)}, which does not scale", field=option)
 
 
 @cli.command("size")
@@ -524,7 +530,7 @@ def screen_command(plan, db, workers, scheduler) -> None:
     finally:
         store.close()
     for stage, counts in result.stages.items():
-        click.echo(f"stage {stage}: {counts['entered']} -> {counts['passed']} ({result.wall_s[stage]:.1f} s)")
+        click.echo(f"stage {stage}: {counts['entered']} -> {counts['passed']} kept ({result.wall_s[stage]:.1f} s)")
     click.echo(f"evaluated={result.evaluated} reused={result.reused}")
 
 
@@ -543,11 +549,36 @@ def results_command(db, plot_dir, as_json) -> None:
         _emit_json(report)
         return
     for stage in report["stages"]:
-        click.echo(f"stage {stage['stage']} ({stage['plan']}): {stage['passed']} of {len(stage['rows'])} passed")
+        click.echo(f"stage {stage['stage']} ({stage['plan']}): {stage['passed']} of {len(stage['rows'])} kept "
+                   "for the next stage")
         for i, row in enumerate(stage["rows"][:25], 1):
             scales = ", ".join(f"{k}={v:.2f}" for k, v in sorted(row["scales"].items())) or "baseline"
             click.echo(f"  {i:>3} {row['genome']} {row['status']:<15} {row['score']:>9.2f}  {row['class']:<24} "
                        f"[{scales}]  {row['name']}")
+
+
+def _add_plugin_commands() -> None:
+    for name, command in default_registry().commands.items():  # the plugins' commands
+        if name not in cli.commands:
+            cli.add_command(command, name)
+
+
+def cli_reference() -> str:
+    """``docs/cli.md``: every command's ``--help``, as click writes it (the plugins' commands
+    that are installed included); ``python scripts/cli_reference.py`` rewrites the file."""
+    _add_plugin_commands()
+    parts = ["# Command-line reference", "",
+             "Generated from the commands themselves (`python scripts/cli_reference.py`); "
+             "`tests/test_cli_reference.py` keeps it current. A TOPOLOGY is a file or the name of a "
+             "shipped topology (`ashev run prius_2022`).", ""]
+    root = click.Context(cli, info_name="ashev", terminal_width=100, max_content_width=100)
+    parts += ["## ashev", "", "```text", cli.get_help(root).rstrip(), "```", ""]
+    for name in sorted(cli.commands):
+        command = cli.commands[name]
+        context = click.Context(command, info_name=name, parent=root, terminal_width=100,
+                                max_content_width=100)
+        parts += [f"## ashev {name}", "", "```text", command.get_help(context).rstrip(), "```", ""]
+    return "\n".join(parts)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -568,9 +599,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def _main(argv: list[str] | None) -> int:
     try:
-        for name, command in default_registry().commands.items():  # the plugins' commands
-            if name not in cli.commands:
-                cli.add_command(command, name)
+        _add_plugin_commands()
         cli.main(args=argv, prog_name="ashev", standalone_mode=False)
     except click.exceptions.Abort:
         click.echo("aborted", err=True)

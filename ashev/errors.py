@@ -53,3 +53,8 @@ class InputError(AshevError):
 
 class PluginError(AshevError):
     """A plugin is broken: a duplicate component type, a malformed declaration."""
+
+
+def with_article(noun: str) -> str:
+    """``"an electric_machine"``, ``"a gearbox"``: messages name component types so."""
+    return f"{'an' if noun[:1].lower() in 'aeiou' else 'a'} {noun}"

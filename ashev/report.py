@@ -132,17 +132,18 @@ def components_report() -> list[dict[str, Any]]:
     return rows
 
 
-def table_report(topology_path: str, cycle_name: str) -> dict[str, Any]:
-    """Build the lookup table and summarise it (``ashev table``)."""
-    from .cycles import load_cycle
+def table_report(topology_path: str, cycle_name: str | None, points=None) -> dict[str, Any]:
+    """Build the lookup table and summarise it (``ashev table``); the cycle as ``ashev run``
+    takes it (the topology's own, else HWFET)."""
+    from .runner import resolve_cycle, with_points
     from .table import build_table, topology_grid_settings
 
     topology = load_topology(topology_path)
-    cycle = load_cycle(cycle_name)
+    cycle = resolve_cycle(topology, cycle_name)
     model = assemble(topology)
     if model.status != OK:
         return {"topology": topology.name, "cycle": cycle.name, "status": model.status}
-    grids = topology_grid_settings(model)
+    grids = with_points(model, topology_grid_settings(model), points)
     table = build_table(model, cycle, grids)
     return {"status": model.status, **table.summary()}
 

@@ -38,7 +38,7 @@ from .component import InputModel
 from .errors import InputError
 from .model import OK, Model
 from .table import (LookupTable, build_table, check_memory, control_specs_on, exogenous_values,
-                    table_width, topology_grid_settings)
+                    grid_settings, table_width, topology_grid_settings)
 from .topology import Topology, load_topology
 from .yamlio import validated, validation_error
 
@@ -338,6 +338,20 @@ def _check_dp_memory(model: Model, steps: int, grids, options, source) -> None:
                  f"combinations)", "use fewer state points (--grid, dp.grid)", file=source)
 
 
+def with_points(model: Model, grids: dict, points: Mapping[str, int] | None) -> dict:
+    """The topology's control grids with ``--points`` over them (each checked as ``controls:``)."""
+    if not points:
+        return grids
+    from .table import GridSetting
+
+    given = grid_settings(dict(points), model, file=None, prefix="--points")
+    merged = dict(grids)
+    for name, setting in given.items():
+        old = merged.get(name) or GridSetting()
+        merged[name] = GridSetting(setting.points, old.lower, old.upper)
+    return merged
+
+
 def state_declarations(topology: Topology) -> dict[str, Any]:
     """The continuous states of a topology's components, by dotted name."""
     return {c.dotted(s.name): s for c in topology.instances.values() for s in c.states() if not s.discrete}
@@ -381,11 +395,13 @@ def run(
     progress: bool = False,
     fail_value: float = FAIL_VALUE,
     skip_unknown: bool = False,
+    points: Mapping[str, int] | None = None,
 ) -> RunResult:
     """Optimal energy management of a topology over a cycle (or a replayed control sequence).
 
     ``skip_unknown`` ignores the ``grid`` and ``controls:`` settings of states and controls this
-    model lacks (a screening stage sets them for every topology of a space).
+    model lacks (a screening stage sets them for every topology of a space). ``points``
+    (``{"ice.shaft.torque": 41}``, ``--points``) sets control grids over the topology's own.
 
     Examples
     --------
@@ -414,7 +430,7 @@ def run(
 
     _check_state_names(topology, grid)
     t = time.perf_counter()
-    grids = topology_grid_settings(model, skip_unknown=skip_unknown)
+    grids = with_points(model, topology_grid_settings(model, skip_unknown=skip_unknown), points)
     _check_dp_memory(model, cyc.steps, grids, options, topology.source)  # before the table: no work lost
     table = build_table(model, cyc, grids)
     timings["table"] = time.perf_counter() - t

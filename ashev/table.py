@@ -72,7 +72,8 @@ def control_setting(value: Any, *, discrete: bool, file: str | None, where: str)
 
 
 def grid_settings(
-    raw: Mapping[str, Any], model: Model, *, file: str | None = None, skip_unknown: bool = False
+    raw: Mapping[str, Any], model: Model, *, file: str | None = None, skip_unknown: bool = False,
+    prefix: str = "controls",
 ) -> dict[str, GridSetting]:
     """Validate ``controls:`` settings (``name: N`` or ``name: {points, lower, upper}``).
 
@@ -82,7 +83,7 @@ def grid_settings(
     specs = model.control_specs()
     settings = {}
     for name, value in raw.items():
-        where = f"controls.{name}"
+        where = f"{prefix}.{name}"
         if name not in specs and skip_unknown:
             continue
         if name not in specs:

@@ -32,7 +32,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from .catalogue import Catalogue, build_component, load_catalogue
 from .component import Component, InputModel
 from .domains import DOMAINS
-from .errors import InputError
+from .errors import InputError, with_article
 from .plugins import Registry, default_registry
 from .ports import PortRef
 from .yamlio import read_yaml, validation_error
@@ -396,7 +396,7 @@ def _port_ref(text: Any, domain: str, instances: dict[str, Component], file: str
                 f"({declared[port_name].description}); its ports now: {known}", file=file, field=where,
             )
         raise InputError(
-            f"unknown port {port_name!r} of {inst_name!r} (a {component.type_name}; its ports: {known})",
+            f"unknown port {port_name!r} of {inst_name!r} ({with_article(component.type_name)}; its ports: {known})",
             file=file, field=where,
         )
     if ports[port_name].domain != domain:

@@ -214,3 +214,14 @@ def test_a_negative_b_is_accepted_but_a_curve_not_positive_up_to_130_kmh_is_refu
             ashev.load_topology(path)
         assert raised.value.file == str(path) and raised.value.field == field, (case, str(raised.value))
         assert main(["equations", str(path)]) == 2  # one line naming the file and field, no traceback
+
+
+def test_table_takes_the_cycle_run_takes_and_prints_yaml(capsys):
+    import yaml
+
+    assert main(["table", "series"]) == 0  # no --cycle: the topology's, else hwfet, as ashev run
+    report = yaml.safe_load(capsys.readouterr().out)
+    assert report["cycle"] == "hwfet" and report["control_grid"]["ice.shaft.torque"] == 21
+    assert main(["table", "series", "--points", "ice.shaft.torque=5"]) == 0
+    coarse = yaml.safe_load(capsys.readouterr().out)
+    assert coarse["control_grid"]["ice.shaft.torque"] == 5 and coarse["controls"] < report["controls"]
