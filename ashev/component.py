@@ -287,33 +287,26 @@ def _admits_str(annotation: Any) -> bool:
     return any(_admits_str(arg) for arg in args)
 
 
-def _holds_str(value: Any) -> bool:
-    if isinstance(value, str):
-        return True
-    if isinstance(value, Mapping):
-        return any(_holds_str(v) for v in value.values())
-    return isinstance(value, (list, tuple)) and any(_holds_str(v) for v in value)
-
-
 def _is_model(annotation: Any) -> bool:
     if isinstance(annotation, type) and issubclass(annotation, BaseModel):
         return True
     return any(_is_model(arg) for arg in typing.get_args(annotation))
 
 
-def _holds_bool(value: Any) -> bool:
-    if isinstance(value, bool):
+def _holds(value: Any, kind: type) -> bool:
+    """Whether ``value``, or any value nested in its mappings and lists, is a ``kind``."""
+    if isinstance(value, kind):
         return True
     if isinstance(value, Mapping):
-        return any(_holds_bool(v) for v in value.values())
-    return isinstance(value, (list, tuple)) and any(_holds_bool(v) for v in value)
+        return any(_holds(v, kind) for v in value.values())
+    return isinstance(value, (list, tuple)) and any(_holds(v, kind) for v in value)
 
 
 def _first_str(value: Any) -> str:
     if isinstance(value, str):
         return value
     items = value.values() if isinstance(value, Mapping) else value
-    return next(_first_str(v) for v in items if _holds_str(v))
+    return next(_first_str(v) for v in items if _holds(v, str))
 
 
 class InputModel(BaseModel):
@@ -326,12 +319,12 @@ class InputModel(BaseModel):
     @classmethod
     def _no_boolean_numbers(cls, value: Any, info: ValidationInfo) -> Any:
         annotation = cls.model_fields[info.field_name].annotation
-        if not _admits_bool(annotation) and not _is_model(annotation) and _holds_bool(value):
+        if not _admits_bool(annotation) and not _is_model(annotation) and _holds(value, bool):
             raise ValueError("a boolean is not a number" if not isinstance(value, (list, tuple))
                              else "holds a boolean where numbers are expected")
         if annotation in (bool, typing.Optional[bool]) and value is not None and not isinstance(value, bool):
             raise ValueError("expected true or false")
-        if not _admits_str(annotation) and not _is_model(annotation) and _holds_str(value):
+        if not _admits_str(annotation) and not _is_model(annotation) and _holds(value, str):
             raise ValueError(f"a text ({_first_str(value)!r}) is not a number; write the number without quotes")
         return value
 

@@ -40,7 +40,7 @@ from .model import OK, Model
 from .table import (LookupTable, build_table, check_memory, control_specs_on, exogenous_values,
                     grid_settings, table_width, topology_grid_settings)
 from .topology import Topology, load_topology
-from .yamlio import validated, validation_error
+from .yamlio import read_text, validated, validation_error
 
 FAIL_VALUE = 4000.0
 GRID_TO_STORAGE_EFFICIENCY = 0.153  # power plant 20 %, transmission 85 %, charging 90 % (thesis 6.3)
@@ -602,18 +602,11 @@ def read_controls(path: str | Path, model: Model, steps: int) -> dict[str, np.nd
     from .cycles import DECIMAL
 
     path = Path(path)
+    text = read_text(path, "control file")
     try:
-        with open(path, newline="", encoding="utf-8-sig") as handle:
-            rows = [r for r in csv.reader(line for line in handle if not line.startswith("#"))]
-    except FileNotFoundError:
-        raise InputError("file not found", file=path) from None
-    except IsADirectoryError:
-        raise InputError("is a folder, not a control file", file=path) from None
-    except UnicodeDecodeError as exc:
-        raise InputError(f"is not UTF-8 text (byte {exc.object[exc.start]:#04x} at offset {exc.start})",
-                         file=path) from None
-    except (OSError, csv.Error) as exc:
-        raise InputError(f"cannot be read as CSV: {getattr(exc, 'strerror', None) or exc}", file=path) from None
+        rows = [r for r in csv.reader(line for line in text.splitlines() if not line.startswith("#"))]
+    except csv.Error as exc:
+        raise InputError(f"cannot be read as CSV: {exc}", file=path) from None
     if not rows:
         raise InputError("empty control file", file=path)
     header = [h.strip() for h in rows[0]]

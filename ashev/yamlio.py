@@ -102,20 +102,26 @@ def parse_yaml(text: str, *, file: str | Path | None = None) -> Any:
         loader.dispose()
 
 
-def read_yaml(path: str | Path) -> Any:
+def read_text(path: str | Path, kind: str = "YAML file") -> str:
+    """A UTF-8 text file's contents (a byte-order mark dropped), every failure to read it one
+    line naming the file: missing, a folder, not UTF-8, unreadable (a symlink loop)."""
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise InputError("file not found", file=path) from None
     except IsADirectoryError:
-        raise InputError("is a folder, not a YAML file", file=path) from None
+        raise InputError(f"is a folder, not a {kind}", file=path) from None
     except UnicodeDecodeError as exc:
         raise InputError(f"is not UTF-8 text (byte {exc.object[exc.start]:#04x} at offset {exc.start})",
                          file=path) from None
     except OSError as exc:
         raise InputError(f"cannot read: {exc.strerror}", file=path) from None
-    return parse_yaml(text, file=path)
+    return text.removeprefix("\ufeff")
+
+
+def read_yaml(path: str | Path) -> Any:
+    return parse_yaml(read_text(path), file=Path(path))
 
 
 def validation_error(exc: ValidationError, *, file: str | Path | None, prefix: str = "") -> InputError:

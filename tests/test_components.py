@@ -11,6 +11,7 @@ import pytest
 import ashev
 from ashev.catalogue import build_component, load_catalogue
 from ashev.cli import main
+from ashev.errors import InputError
 from ashev.plugins import default_registry
 from ashev_std.tables import RPM, poly44_terms
 
@@ -171,7 +172,9 @@ def test_gearbox_ratios_scale_at_constant_mass():
     gearbox = entry("gearbox_5speed", scale=1.5)
     assert gearbox.gear_ratios() == pytest.approx(tuple(1.5 * r for r in (3.32, 2, 1.36, 1.01, 0.82)))
     assert gearbox.mass_kg() == 75.0
-    assert entry("planetary_78_30", scale=2.0).mass_kg() == 40.0  # planetary: not scaled
+    assert entry("planetary_78_30").mass_kg() == 40.0
+    with pytest.raises(InputError, match="does not scale"):  # its ratio and mass are fixed (Table 3.1)
+        entry("planetary_78_30", scale=2.0)
 
 
 # -- catalogue listing -------------------------------------------------------------------
