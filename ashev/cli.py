@@ -134,7 +134,9 @@ def _grid_option(values: tuple[str, ...], option: str = "--grid") -> dict[str, i
 
 
 @cli.command("search")
-@click.argument("space_ref")
+@click.argument("space_positional", metavar="[SPACE]", required=False)
+@click.option("--space", "space_ref", default=None, help="Design space (a name or a file); SPACE as the first "
+              "argument is the deprecated form.")
 @click.option("--cycle", "cycle_name", required=True, help="Cycle name or file.")
 @click.option("--budget", required=True, type=click.IntRange(min=2), help="Distinct evaluations at most.")
 @click.option("--seed", default=0, show_default=True, type=int)
@@ -143,9 +145,15 @@ def _grid_option(values: tuple[str, ...], option: str = "--grid") -> dict[str, i
               help="Control grid points, e.g. ice.shaft.torque=11 (where a topology has the control).")
 @click.option("--sizes", default=None, help="Also search these instances' scale factors, e.g. ice,em,gen.")
 @click.option("--size-bounds", default="0.5:2", show_default=True, help="LOW:HIGH of the searched factors.")
-def search_command(space_ref, cycle_name, budget, seed, grid, points, sizes, size_bounds) -> None:
+def search_command(space_positional, space_ref, cycle_name, budget, seed, grid, points, sizes, size_bounds) -> None:
     """Evolutionary search over a design space's genomes, and optionally sizes (for spaces too
     large to enumerate)."""
+    if space_positional is not None and space_ref is not None:
+        raise InputError("give the space once: --space NAME", field="--space")
+    if space_positional is not None:
+        space_ref = space_positional  # said once the search is done: an error stays one line
+    if space_ref is None:
+        raise InputError("which design space? --space NAME (thesis, awd, ...)", field="--space")
     from .classify import classify, name
     from .cycles import load_cycle
     from .genome import load_space, parse_genome
@@ -176,6 +184,8 @@ def search_command(space_ref, cycle_name, budget, seed, grid, points, sizes, siz
         click.echo("sizes: " + ", ".join(f"{k}={v:g}" for k, v in result.best_scales.items()))
     click.echo(f"score: {result.best_score:.3f}")
     click.echo(f"evaluations: {result.evaluations} (generations {result.generations})")
+    if space_positional is not None:
+        click.echo("ashev search SPACE is deprecated: write ashev search --space SPACE", err=True)
 
 
 @cli.command("enumerate")

@@ -70,10 +70,13 @@ def test_searches_genomes_and_sizes_together():
 
 
 def test_search_command(capsys):
-    argv = ["search", "thesis", "--cycle", "hwfet_start", "--budget", "4", "--grid", "bat.soc=51",
+    argv = ["search", "--space", "thesis", "--cycle", "hwfet_start", "--budget", "4", "--grid", "bat.soc=51",
             "--points", "ice.shaft.torque=5", "--points", "ice.shaft.speed=5"]
     assert main(argv) == 0
     out = capsys.readouterr().out.splitlines()
+    assert main(["search", "thesis", *argv[3:]]) == 0  # the deprecated positional still works, and says so
+    captured = capsys.readouterr()
+    assert captured.out.splitlines() == out and "deprecated" in captured.err
     assert out[0].startswith("best: ") and out[0].split()[1] in VALID
     assert out[2].startswith("evaluations: 4")
     assert main([*argv[:-2], "--points", "ice.shaft.speed"]) == 2
