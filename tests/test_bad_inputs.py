@@ -28,6 +28,16 @@ def refused(argv, capsys, *words):
     return err[0]
 
 
+def execute(db, statement: str) -> None:
+    """One SQL statement on a database file, committed (a foreign or a tampered store)."""
+    connection = sqlite3.connect(db)
+    try:
+        connection.execute(statement)
+        connection.commit()
+    finally:
+        connection.close()
+
+
 # -- YAML -----------------------------------------------------------------------------------------
 LAUGHS = "a: &a [l, l, l, l, l, l, l, l, l, l]\n" + "".join(
     f"{b}: &{b} [{', '.join([f'*{a}'] * 10)}]\n" for a, b in zip("abcdefg", "bcdefgh"))
@@ -158,10 +168,7 @@ def test_output_paths_are_checked_before_the_run(tmp_path, capsys):
 
 def test_a_foreign_or_corrupt_database_is_refused_and_left_as_it_is(tmp_path, capsys):
     foreign = tmp_path / "people.db"
-    connection = sqlite3.connect(foreign)
-    connection.execute("CREATE TABLE people (name TEXT)")
-    connection.commit()
-    connection.close()
+    execute(foreign, "CREATE TABLE people (name TEXT)")
     before = foreign.read_bytes()
     refused(["results", foreign], capsys, foreign, "not an ashev results store")
     refused(["screen", "quick", "--db", foreign], capsys, foreign, "not an ashev results store")
@@ -291,10 +298,7 @@ def test_replayed_controls_outside_their_choices_are_refused(tmp_path, capsys):
 def test_a_damaged_store_row_is_one_line_and_left_as_it_is(tmp_path, capsys):
     db = tmp_path / "quick.db"
     assert main(["screen", "quick", "--db", db]) == 0
-    connection = sqlite3.connect(db)
-    connection.execute("UPDATE stage_results SET scales = '{bad'")
-    connection.commit()
-    connection.close()
+    execute(db, "UPDATE stage_results SET scales = '{bad'")
     before = db.read_bytes()
     refused(["results", db], capsys, db, "damaged or edited")
     assert db.read_bytes() == before
