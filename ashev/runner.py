@@ -198,7 +198,7 @@ class RunResult:
     def continuous_states(self) -> set[str]:
         if self.model is None:
             return set(self.states)
-        return {c.dotted(s.name) for c in self.model.topology.instances.values() for s in c.states() if not s.discrete}
+        return set(state_declarations(self.model.topology))
 
 
 def _primary_cost(model: Model):
@@ -322,11 +322,8 @@ def dp_options(topology: Topology, grid: Mapping[str, int] | None = None, **over
 def dp_bytes(model: Model, steps: int, grids, options) -> tuple[float, float, int]:
     """``(bytes, state points, combinations)`` of a DP: it keeps a value and a policy per step
     and state point, and evaluates every combination at every state point of a step."""
-    points = 1.0
-    for component in model.topology.instances.values():
-        for state in component.states():
-            if not state.discrete:
-                points *= options.grid.get(component.dotted(state.name), options.default_points)
+    points = float(math.prod(options.grid.get(name, options.default_points)
+                             for name in state_declarations(model.topology)))
     combinations = table_width(model, control_specs_on(model, grids))
     return steps * points * 12 + combinations * points * 16, points, combinations
 

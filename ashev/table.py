@@ -284,10 +284,11 @@ def check_memory(estimate: float, what: str, advice: str, *, file: str | None = 
                          file=file)
 
 
-def table_bytes(model: Model, steps: int, specs: Mapping[str, Control]) -> float:
+def table_bytes(model: Model, steps: int, specs: Mapping[str, Control], width: int | None = None) -> float:
     """What a lookup table keeps per step and combination: the feasibility flag, every cost and
-    state input, and the values of the controls whose value depends on the step."""
-    combinations = float(table_width(model, specs))
+    state input, and the values of the controls whose value depends on the step (``width``:
+    the table's, where the caller has it)."""
+    combinations = float(table_width(model, specs) if width is None else width)
     components = model.topology.instances.values()
     floats = (sum(len(c.costs()) for c in components) + sum(len(s.inputs) for c in components for s in c.states())
               + sum(1 for name in model.controls if specs[name].value_map is not None))
@@ -310,8 +311,9 @@ def build_table(
     controls = list(model.controls)
     label = getattr(cycle, "source", None) or getattr(cycle, "name", None)
     of_cycle = f" of {label}" if label else ""
-    check_memory(table_bytes(model, steps, specs), f"the lookup table ({steps:,} steps{of_cycle} x "
-                 f"{table_width(model, specs):,} control combinations)",
+    width = table_width(model, specs)
+    check_memory(table_bytes(model, steps, specs, width), f"the lookup table ({steps:,} steps{of_cycle} x "
+                 f"{width:,} control combinations)",
                  "coarsen the controls' grids (controls: NAME: POINTS) or use a shorter cycle",
                  file=model.topology.source)
     axes = [specs[name].grid() for name in controls]
