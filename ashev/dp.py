@@ -24,7 +24,7 @@ import numba
 import numpy as np
 
 from . import dp_kernel
-from .dp_grid import GridProblem
+from .dp_grid import PARALLEL_RUN_WORK, PARALLEL_STEP_WORK, GridProblem
 from .dp_problem import (  # noqa: F401  (the programme's shared parts, importable from here too)
     DiscreteSpace, DPOptions, DPSolution, StateSpec, Step, _inputs, all_state_specs, change_cost_steps, change_costs,
     change_matrix, factorise, factorised_backward, next_discrete, prepare_steps, state_specs,
@@ -192,7 +192,8 @@ class Problem:
             from tqdm import tqdm
 
             iterator = tqdm(iterator, total=T, desc="dynamic programme", delay=1.0, leave=False)
-        chunks = min(max(1, n // 256), 2 * numba.get_num_threads())
+        work = G * n * sum(step.cost.size for step in self.steps)
+        chunks = min(max(1, n // 256), 2 * numba.get_num_threads()) if work >= PARALLEL_RUN_WORK else 1
         for t in iterator:
             step = self.steps[t]
             # Controls by row: a transition that returns a transposed view costs no copy here.
@@ -225,8 +226,11 @@ class Problem:
         m = cost.size
         shift, first, last = np.empty(m), np.empty(m, dtype=np.int64), np.empty(m, dtype=np.int64)
         dp_kernel.classify_shifts(nxt, self.grid, shift, first, last)
-        dp_kernel.backward_step(J_next, lbx, lbJ, ubx, ubJ, self.x0, self.h, nxt, cost, nd, change, J_out,
-                                shift, first, last, chunks)
+        args = (J_next, lbx, lbJ, ubx, ubJ, self.x0, self.h, nxt, cost, nd, change, J_out, shift, first, last)
+        if chunks > 1 and J_out.size * m >= PARALLEL_STEP_WORK:
+            dp_kernel.backward_step_parallel(*args, chunks)
+        else:
+            dp_kernel.backward_step(*args, 0, J_out.shape[1])
 
     def _backward_factorised(self, J_next, bounds_next, nxt, cost, split, J_out, chunks) -> None:
         """See :func:`factorise`: one pass per next discrete state over the controls leading

@@ -22,6 +22,7 @@ from __future__ import annotations
 import time
 
 import numpy as np
+import numba
 from numba import njit, prange
 
 from . import dp_kernel
@@ -29,13 +30,21 @@ from .dp_problem import (DiscreteSpace, DPOptions, DPSolution, StateSpec, Step, 
                          factorised_backward, next_discrete, prepare_steps)
 from .errors import InputError
 
+# The backward step runs on numba's threads only in a long programme (discrete states x grid
+# points x feasible controls, summed over the steps), and there only in its large steps: a
+# thread's start costs more than a small step saves, and the parallel kernel's compilation (a
+# second, once per installation) more than a short run saves. The README's powersplit run on
+# HWFET (287 million) stays serial; the 2001-point benchmark (about 775 million) goes parallel.
+PARALLEL_RUN_WORK = 500_000_000
+PARALLEL_STEP_WORK = 100_000
+
 BIG = dp_kernel.BIG
 LIMIT = dp_kernel.LIMIT
 SNAP = 1e-9  # landing this close to a grid point (in cells) counts as on it
 WINDOW_PENALTY = 100.0
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True)
 def cell_positions(next_state, x0, h, n, index, weight):
     """Grid cell and weight of every next state ``next_state[d, i, k]`` (state d from its grid
     value i under control k); index -1 if outside the grid.
@@ -47,7 +56,7 @@ def cell_positions(next_state, x0, h, n, index, weight):
     D, points, m = next_state.shape
     for d in range(D):
         last = n[d] - 1
-        for i in prange(min(points, n[d])):
+        for i in range(min(points, n[d])):
             for k in range(m):
                 x = next_state[d, i, k]
                 t = (x - x0[d]) / h[d]
@@ -132,15 +141,16 @@ def _bilinear(J_row, base, stride, w0, w1):
     return total
 
 
-@njit(cache=True, parallel=True)
-def backward_step(J_next, index, weight, n, strides, cost, next_discrete, change, J_out):
-    """``J_out[g, p] = min_k cost[k] + change[g, g'] + J_next[g'(g, k), x'(p, k)]`` over the flattened grid."""
+@njit(cache=True)
+def backward_step(J_next, index, weight, n, strides, cost, next_discrete, change, J_out, p_start, p_stop):
+    """``J_out[g, p] = min_k cost[k] + change[g, g'] + J_next[g'(g, k), x'(p, k)]`` over the flattened grid's
+    points ``[p_start, p_stop)``."""
     G, N = J_out.shape
     D = n.shape[0]
     m = cost.shape[0]
     corners = 1 << D
     for g in range(G):
-        for p in prange(N):
+        for p in range(p_start, p_stop):
             best = BIG
             if D == 2:
                 i0 = p // strides[0]
@@ -169,6 +179,26 @@ def backward_step(J_next, index, weight, n, strides, cost, next_discrete, change
                         if value < best:
                             best = value
             J_out[g, p] = best if best < LIMIT else BIG
+
+
+@njit(cache=True, parallel=True)
+def backward_step_parallel(J_next, index, weight, n, strides, cost, next_discrete, change, J_out, chunks):
+    """:func:`backward_step` over ``chunks`` blocks of the flattened grid on numba's threads
+    (large steps only, as in :mod:`ashev.dp`)."""
+    N = J_out.shape[1]
+    for c in prange(chunks):
+        backward_step(J_next, index, weight, n, strides, cost, next_discrete, change, J_out, c * N // chunks,
+                      (c + 1) * N // chunks)
+
+
+def backward(J_next, index, weight, n, strides, cost, next_discrete, change, J_out, parallel=True) -> None:
+    """One backward step, on numba's threads where the programme is long and the step large enough
+    to pay for them (``parallel``; see ``PARALLEL_RUN_WORK``)."""
+    chunks = min(max(1, J_out.shape[1] // 256), 2 * numba.get_num_threads()) if parallel else 1
+    if chunks > 1 and J_out.size * cost.size >= PARALLEL_STEP_WORK:
+        backward_step_parallel(J_next, index, weight, n, strides, cost, next_discrete, change, J_out, chunks)
+    else:
+        backward_step(J_next, index, weight, n, strides, cost, next_discrete, change, J_out, 0, J_out.shape[1])
 
 
 @njit(cache=True)
@@ -268,15 +298,16 @@ class GridProblem:
             from tqdm import tqdm
 
             iterator = tqdm(iterator, total=T, desc="dynamic programme", delay=1.0, leave=False)
+        parallel = G * N * sum(step.cost.size for step in self.steps) >= PARALLEL_RUN_WORK
         for t in iterator:
             step = self.steps[t]
             index, weight = self.positions(self.next_states(step, self.grids))
             nd = self.next_discrete(step)
             split = factorise(nd) if G > 1 else None
             if split is None:
-                backward_step(J[t + 1], index, weight, self.n, self.strides, step.cost, nd, self.change, J[t])
+                backward(J[t + 1], index, weight, self.n, self.strides, step.cost, nd, self.change, J[t], parallel)
             else:
-                self._backward_factorised(J[t + 1], index, weight, step.cost, split, J[t])
+                self._backward_factorised(J[t + 1], index, weight, step.cost, split, J[t], parallel)
         backward_s = time.perf_counter() - start
         start = time.perf_counter()
         solution = self.forward(J, free_end)
@@ -284,16 +315,16 @@ class GridProblem:
         solution.forward_s = time.perf_counter() - start
         return solution
 
-    def _backward_factorised(self, J_next, index, weight, cost, split, J_out) -> None:
+    def _backward_factorised(self, J_next, index, weight, cost, split, J_out, parallel) -> None:
         """As :meth:`ashev.dp.Problem._backward_factorised`: each control once, for the discrete
         state it leads to, then the cheapest allowed move from every present state."""
         no_change = np.zeros((1, J_out.shape[0]))
 
         def best_over(chosen, g2):
             row = np.empty((1, J_out.shape[1]))
-            backward_step(J_next, np.ascontiguousarray(index[:, :, chosen]), np.ascontiguousarray(weight[:, :, chosen]),
-                          self.n, self.strides, np.ascontiguousarray(cost[chosen]),
-                          np.full((1, chosen.size), g2, dtype=np.int64), no_change, row)
+            backward(J_next, np.ascontiguousarray(index[:, :, chosen]), np.ascontiguousarray(weight[:, :, chosen]),
+                     self.n, self.strides, np.ascontiguousarray(cost[chosen]),
+                     np.full((1, chosen.size), g2, dtype=np.int64), no_change, row, parallel)
             return row[0]
 
         factorised_backward(split, self.change, J_out, best_over)

@@ -76,13 +76,13 @@ def _fast_range(lo, hi, x0, h, inv_h):
     return lo_fast, hi_fast
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True)
 def classify_shifts(next_state, grid, shift, first, last):
     """For every control, whether its next states are the grid shifted by one constant over one
     run of feasible grid points (then ``shift[k]``, ``first[k]``, ``last[k]``), else
     ``first[k] = -1``. Such controls are evaluated by the contiguous shift kernel."""
     M, n = next_state.shape
-    for k in prange(M):
+    for k in range(M):
         row = next_state[k]
         a = 0
         while a < n and not (row[a] == row[a]):
@@ -176,9 +176,9 @@ def prune_dominated(next_state, cost, order, lo, hi, keep, best, best_state):
         keep[k] = useful
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True)
 def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, next_state, cost, next_discrete, change, J_out, shift, first,
-                  last, chunks):
+                  last, i0, i1):
     """One backward step for every discrete state and grid point.
 
     ``next_state[k, i]``: continuous state after control ``k`` from grid point ``i``, NaN
@@ -188,8 +188,8 @@ def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, next_state, cost, next_disc
     start, a gear shift). ``lbx``/``ubx`` bound the feasible range of each slice (the
     grid's ends when it has no boundary line) and ``lbJ``/``ubJ`` are the costs there.
 
-    Grid points are split into ``chunks`` blocks, one thread each (a few per thread; tiny
-    blocks cost more in loop set-up than they gain). Controls that :func:`classify_shifts` found to move every state by one constant take the
+    It computes the grid points ``[i0, i1)``: the whole grid, or one thread's block in
+    :func:`backward_step_parallel`. Controls that :func:`classify_shifts` found to move every state by one constant take the
     shift loop; the others take plain grid interpolation, and the few states that land in a
     cell holding a boundary line, or past a bound by rounding only, take a second pass through
     :func:`interpolate`.
@@ -198,68 +198,78 @@ def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, next_state, cost, next_disc
     M = cost.shape[0]
     inv_h = 1.0 / h
     top = n - 1 - 1e-9
+    best = np.empty(i1 - i0)
     for gi in range(G):
-        for c in prange(chunks):
-            i0 = c * n // chunks
-            i1 = (c + 1) * n // chunks
-            best = np.full(i1 - i0, BIG)
-            for k in range(M):
-                g2 = next_discrete[gi, k]
-                if g2 < 0:
-                    continue
-                ck = cost[k] + change[gi, g2]
-                lo = lbx[g2]
-                hi = ubx[g2]
-                lo_fast, hi_fast = _fast_range(lo, hi, x0, h, inv_h)
-                row = next_state[k]
-                J = J_next[g2]
-                if first[k] >= 0:
-                    # Next state = grid point + constant: a fixed cell offset and weight, so the
-                    # loop reads the cost-to-go contiguously and never the next states.
-                    d = shift[k]
-                    offset = math.floor(d * inv_h)
-                    w = d * inv_h - offset
-                    a0 = max(i0, first[k])
-                    a1 = min(i1, last[k] + 1)
-                    for i in range(a0, a1):
-                        x = x0 + i * h + d
-                        j = i + offset
-                        if (x >= lo_fast) and (x <= hi_fast) and j >= 0 and j < n - 1:
-                            value = ck + J[j] + w * (J[j + 1] - J[j])
-                            if value < best[i - i0]:
-                                best[i - i0] = value
-                        elif (x >= lo - 1e-12) and (x <= hi + 1e-12):
-                            value = ck + interpolate(J_next, g2, row[i], x0, h, inv_h, n, lbx, lbJ, ubx, ubJ)
-                            if value < best[i - i0]:
-                                best[i - i0] = value
-                    continue
-                special = 0
+        best[:] = BIG
+        for k in range(M):
+            g2 = next_discrete[gi, k]
+            if g2 < 0:
+                continue
+            ck = cost[k] + change[gi, g2]
+            lo = lbx[g2]
+            hi = ubx[g2]
+            lo_fast, hi_fast = _fast_range(lo, hi, x0, h, inv_h)
+            row = next_state[k]
+            J = J_next[g2]
+            if first[k] >= 0:
+                # Next state = grid point + constant: a fixed cell offset and weight, so the
+                # loop reads the cost-to-go contiguously and never the next states.
+                d = shift[k]
+                offset = math.floor(d * inv_h)
+                w = d * inv_h - offset
+                a0 = max(i0, first[k])
+                a1 = min(i1, last[k] + 1)
+                for i in range(a0, a1):
+                    x = x0 + i * h + d
+                    j = i + offset
+                    if (x >= lo_fast) and (x <= hi_fast) and j >= 0 and j < n - 1:
+                        value = ck + J[j] + w * (J[j + 1] - J[j])
+                        if value < best[i - i0]:
+                            best[i - i0] = value
+                    elif (x >= lo - 1e-12) and (x <= hi + 1e-12):
+                        value = ck + interpolate(J_next, g2, row[i], x0, h, inv_h, n, lbx, lbJ, ubx, ubJ)
+                        if value < best[i - i0]:
+                            best[i - i0] = value
+                continue
+            special = 0
+            for i in range(i0, i1):
+                x = row[i]
+                t = (x - x0) * inv_h
+                if not (t >= 0.0):  # below the grid, or NaN
+                    t = 0.0
+                if t > top:
+                    t = top
+                j = int(t)
+                a = J[j]
+                value = ck + a + (t - j) * (J[j + 1] - a)
+                inside = (x >= lo_fast) and (x <= hi_fast)
+                if not inside and (x >= lo - 1e-12) and (x <= hi + 1e-12):
+                    special += 1
+                candidate = value if inside else BIG
+                b = best[i - i0]
+                best[i - i0] = candidate if candidate < b else b
+            if special:
                 for i in range(i0, i1):
                     x = row[i]
-                    t = (x - x0) * inv_h
-                    if not (t >= 0.0):  # below the grid, or NaN
-                        t = 0.0
-                    if t > top:
-                        t = top
-                    j = int(t)
-                    a = J[j]
-                    value = ck + a + (t - j) * (J[j + 1] - a)
-                    inside = (x >= lo_fast) and (x <= hi_fast)
-                    if not inside and (x >= lo - 1e-12) and (x <= hi + 1e-12):
-                        special += 1
-                    candidate = value if inside else BIG
-                    b = best[i - i0]
-                    best[i - i0] = candidate if candidate < b else b
-                if special:
-                    for i in range(i0, i1):
-                        x = row[i]
-                        if (x >= lo - 1e-12) and (x <= hi + 1e-12) and not ((x >= lo_fast) and (x <= hi_fast)):
-                            value = ck + interpolate(J_next, g2, x, x0, h, inv_h, n, lbx, lbJ, ubx, ubJ)
-                            if value < best[i - i0]:
-                                best[i - i0] = value
-            for i in range(i0, i1):
-                v = best[i - i0]
-                J_out[gi, i] = v if v < LIMIT else BIG
+                    if (x >= lo - 1e-12) and (x <= hi + 1e-12) and not ((x >= lo_fast) and (x <= hi_fast)):
+                        value = ck + interpolate(J_next, g2, x, x0, h, inv_h, n, lbx, lbJ, ubx, ubJ)
+                        if value < best[i - i0]:
+                            best[i - i0] = value
+        for i in range(i0, i1):
+            v = best[i - i0]
+            J_out[gi, i] = v if v < LIMIT else BIG
+
+
+@njit(cache=True, parallel=True)
+def backward_step_parallel(J_next, lbx, lbJ, ubx, ubJ, x0, h, next_state, cost, next_discrete, change, J_out, shift,
+                           first, last, chunks):
+    """:func:`backward_step` over ``chunks`` blocks of grid points on numba's threads. Only
+    large steps take it (see ``PARALLEL_WORK`` in :mod:`ashev.dp`): a thread's start costs
+    more than a small step, and its compilation (once per installation) more than a short run."""
+    n = J_out.shape[1]
+    for c in prange(chunks):
+        backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, next_state, cost, next_discrete, change, J_out, shift, first,
+                      last, c * n // chunks, (c + 1) * n // chunks)
 
 
 @njit(cache=True)

@@ -26,7 +26,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 from pydantic import Field, model_validator
 
 from ashev import (INPUT, OUTPUT, Component, ComponentParameters, EnergyTerm, Limit, Port, State, hookimpl,
@@ -74,7 +74,7 @@ class BatteryParameters(ComponentParameters):
         return self
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True)
 def _soc_table(soc, voc, rd, rc, p_dis, p_chg, power, dt_s, eta_inv, eta_c, capacity_ah, fixed_voltage, out):
     """``soc_change`` for every (power, state of charge) pair; the same arithmetic, compiled.
 
@@ -88,7 +88,7 @@ def _soc_table(soc, voc, rd, rc, p_dis, p_chg, power, dt_s, eta_inv, eta_c, capa
     voc2 = voc * voc
     four_rd, four_rc = 4.0 * rd, 4.0 * rc
     half_gd, half_gc = 0.5 / rd, 0.5 / rc
-    for k in prange(m):
+    for k in range(m):  # serial: parallel=True cost 2.6 s of compilation on a first run
         p = power[k]
         q = p / eta_inv if p > 0 else p * eta_inv
         row = out[k]
@@ -120,7 +120,9 @@ def _pack_properties(soc, table_soc, ocv, r_dis, r_chg, v_min, v_max, eta_inv, o
     for i in range(soc.shape[0]):
         # Linear interpolation in the three tables at once (one search; ends held, as np.interp).
         x = min(max(soc[i], table_soc[0]), table_soc[last])
-        j = min(max(np.searchsorted(table_soc, x, side="right") - 1, 0), last - 1)
+        j = 0  # the table's cell holding x (a scan: the tables are short, and it compiles faster)
+        while j < last - 1 and table_soc[j + 1] <= x:
+            j += 1
         w = (x - table_soc[j]) / (table_soc[j + 1] - table_soc[j])
         voc = ocv[j] + w * (ocv[j + 1] - ocv[j])
         rd = r_dis[j] + w * (r_dis[j + 1] - r_dis[j])
