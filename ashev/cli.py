@@ -11,7 +11,7 @@ import math
 import re
 import sys
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 import click
 
@@ -25,6 +25,35 @@ def _emit_json(data: Any) -> None:
     click.echo(json.dumps(json_safe(data), indent=2, sort_keys=False, allow_nan=False))
 
 
+def json_option(command):
+    """``--json [PATH]``, the one JSON convention of every command (and of plugins' commands):
+    without PATH (or with ``-``) the result is printed as JSON instead of the text; with PATH
+    the text is printed and the JSON written there. The option's value reaches the command as
+    ``json_out``; check it with :func:`check_json` before any work, write with :func:`emit`."""
+    return click.option("--json", "json_out", is_flag=False, flag_value="-", default=None, metavar="[PATH]",
+                        help="The result as JSON: printed instead of the text, or written to PATH.")(command)
+
+
+def check_json(json_out: str | None, inputs: tuple = ()) -> None:
+    """The ``--json`` file can be written, and is none of the command's ``inputs``."""
+    from .outputs import check_file
+
+    check_file(json_out, "--json", inputs=inputs)
+
+
+def emit(data: Any, json_out: str | None, text: Callable[[], None] | None = None) -> None:
+    """Print ``text()`` (or, with ``--json`` and no file, the JSON instead), then write the JSON
+    to the ``--json`` file if one is given. A write that fails prints the JSON: nothing is lost."""
+    from .outputs import json_safe, write_text
+
+    if json_out == "-" or text is None and json_out is None:
+        _emit_json(data)
+        return
+    text()
+    if json_out:
+        write_text(json_out, json.dumps(json_safe(data), indent=2, allow_nan=False) + "\n", "--json")
+
+
 @click.group(context_settings={"show_default": True})
 @click.version_option(package_name="ashev")
 def cli() -> None:
@@ -32,9 +61,10 @@ def cli() -> None:
 
 
 @cli.command("plugins")
-@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
-def plugins_command(as_json: bool) -> None:
+@json_option
+def plugins_command(json_out: str | None) -> None:
     """List the component types and the distribution providing each."""
+    check_json(json_out)
     registry = default_registry()
     rows = [
         {
@@ -46,58 +76,57 @@ def plugins_command(as_json: bool) -> None:
         }
         for name, cls in sorted(registry.component_types.items())
     ]
-    if as_json:
-        _emit_json({"component_types": rows})
-        return
-    width = max((len(r["type"]) for r in rows), default=4)
-    for row in rows:
-        ports = ", ".join(f"{p['name']} ({p['domain']})" for p in row["ports"])
-        click.echo(f"{row['type']:<{width}}  {row['distribution']:<12}  ports: {ports}")
+
+    def text() -> None:
+        width = max((len(r["type"]) for r in rows), default=4)
+        for row in rows:
+            ports = ", ".join(f"{p['name']} ({p['domain']})" for p in row["ports"])
+            click.echo(f"{row['type']:<{width}}  {row['distribution']:<12}  ports: {ports}")
+
+    emit({"component_types": rows}, json_out, text)
 
 
 @cli.command("equations")
 @click.argument("topology")
-@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
-def equations_command(topology: str, as_json: bool) -> None:
+@json_option
+def equations_command(topology: str, json_out: str | None) -> None:
     """Print a topology's incidence matrices, system equations, drivers and solution."""
     from .report import equations_report, format_equations
 
+    check_json(json_out, inputs=(topology,))
     report = equations_report(topology)
-    if as_json:
-        _emit_json(report)
-    else:
-        click.echo(format_equations(report))
+    emit(report, json_out, lambda: click.echo(format_equations(report)))
 
 
 @cli.command("components")
-@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
-def components_command(as_json: bool) -> None:
+@json_option
+def components_command(json_out: str | None) -> None:
     """List the catalogue: name, type, mass and the quality of every fitted map."""
     from .report import components_report
 
+    check_json(json_out)
     rows = components_report()
-    if as_json:
-        _emit_json({"components": rows})
-        return
-    width = max((len(r["name"]) for r in rows), default=4)
-    for row in rows:
-        fits = ", ".join(
-            f"{name}: R2={fit['r2']:.4f} max|err|={fit['max_abs_error']:.4g}" for name, fit in row["fit"].items()
-        )
-        click.echo(f"{row['name']:<{width}}  {row['type']:<20} {row['mass_kg']:>9.2f} kg  {fits}")
+
+    def text() -> None:
+        width = max((len(r["name"]) for r in rows), default=4)
+        for row in rows:
+            fits = ", ".join(
+                f"{name}: R2={fit['r2']:.4f} max|err|={fit['max_abs_error']:.4g}" for name, fit in row["fit"].items()
+            )
+            click.echo(f"{row['name']:<{width}}  {row['type']:<20} {row['mass_kg']:>9.2f} kg  {fits}")
+
+    emit({"components": rows}, json_out, text)
 
 
 @cli.command("cycles")
-@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
-def cycles_command(as_json: bool) -> None:
+@json_option
+def cycles_command(json_out: str | None) -> None:
     """List the drive cycles: duration, distance and top speed."""
     from .cycles import format_cycles, list_cycles
 
+    check_json(json_out)
     rows = list_cycles()
-    if as_json:
-        _emit_json({"cycles": rows})
-    else:
-        click.echo(format_cycles(rows))
+    emit({"cycles": rows}, json_out, lambda: click.echo(format_cycles(rows)))
 
 
 @cli.command("table")
@@ -105,19 +134,17 @@ def cycles_command(as_json: bool) -> None:
 @click.option("--cycle", "cycle_name", default=None, help="Cycle name or file (default: the topology's, else hwfet).")
 @click.option("--points", "points", multiple=True, metavar="CONTROL=N",
               help="Grid points of a control over the topology's, e.g. ice.shaft.torque=41.")
-@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
-def table_command(topology: str, cycle_name: str | None, points, as_json: bool) -> None:
+@json_option
+def table_command(topology: str, cycle_name: str | None, points, json_out: str | None) -> None:
     """Build the vehicle state lookup table of TOPOLOGY (a file, or a shipped topology's name) over a
     cycle and summarise it."""
     import yaml
 
     from .report import table_report
 
+    check_json(json_out, inputs=(topology, cycle_name))
     summary = table_report(topology, cycle_name, _grid_option(points, "--points"))
-    if as_json:
-        _emit_json(summary)
-        return
-    click.echo(yaml.safe_dump(summary, sort_keys=False).rstrip())
+    emit(summary, json_out, lambda: click.echo(yaml.safe_dump(summary, sort_keys=False).rstrip()))
 
 
 MAX_SCALE = 100.0  # the largest scale factor an instance takes (InstanceSpec)
@@ -145,7 +172,9 @@ def _grid_option(values: tuple[str, ...], option: str = "--grid") -> dict[str, i
               help="Control grid points, e.g. ice.shaft.torque=11 (where a topology has the control).")
 @click.option("--sizes", default=None, help="Also search these instances' scale factors, e.g. ice,em,gen.")
 @click.option("--size-bounds", default="0.5:2", show_default=True, help="LOW:HIGH of the searched factors.")
-def search_command(space_positional, space_ref, cycle_name, budget, seed, grid, points, sizes, size_bounds) -> None:
+@json_option
+def search_command(space_positional, space_ref, cycle_name, budget, seed, grid, points, sizes, size_bounds,
+                   json_out) -> None:
     """Evolutionary search over a design space's genomes, and optionally sizes (for spaces too
     large to enumerate)."""
     if space_positional is not None and space_ref is not None:
@@ -162,6 +191,7 @@ def search_command(space_positional, space_ref, cycle_name, budget, seed, grid, 
     from .runner import check_state_grid
     from .screening import check_space_settings
 
+    check_json(json_out, inputs=(space_ref, cycle_name))
     space = load_space(space_ref)
     load_cycle(cycle_name)  # a bad cycle fails before any work
     controls = _grid_option(points, "--points")
@@ -179,37 +209,46 @@ def search_command(space_positional, space_ref, cycle_name, budget, seed, grid, 
     evaluate = genome_evaluator(space, cycle_name, grid=grids, controls=controls)
     result = evolve(space, evaluate, budget=budget, seed=seed, sizes=size_range)
     partition = parse_genome(space, result.best_genome)
-    click.echo(f"best: {result.best_genome}  {classify(space, partition)}  {name(space, partition)}")
-    if result.best_scales:
-        click.echo("sizes: " + ", ".join(f"{k}={v:g}" for k, v in result.best_scales.items()))
-    click.echo(f"score: {result.best_score:.3f}")
-    click.echo(f"evaluations: {result.evaluations} (generations {result.generations})")
+    found = {"space": space.name, "best_genome": result.best_genome, "class": classify(space, partition),
+             "name": name(space, partition), "sizes": dict(result.best_scales or {}), "score": result.best_score,
+             "evaluations": result.evaluations, "generations": result.generations}
+
+    def text() -> None:
+        click.echo(f"best: {found['best_genome']}  {found['class']}  {found['name']}")
+        if found["sizes"]:
+            click.echo("sizes: " + ", ".join(f"{k}={v:g}" for k, v in found["sizes"].items()))
+        click.echo(f"score: {found['score']:.3f}")
+        click.echo(f"evaluations: {found['evaluations']} (generations {found['generations']})")
+
+    emit(found, json_out, text)
     if space_positional is not None:
         click.echo("ashev search SPACE is deprecated: write ashev search --space SPACE", err=True)
 
 
 @cli.command("enumerate")
 @click.option("--space", "space_ref", default=None, help="Design space name or file (default: thesis).")
-@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
+@json_option
 @click.option("--write", "write_dir", default=None, type=click.Path(), help="Write one topology YAML per genome.")
 @click.option("--no-assemble", is_flag=True, help="Skip assembling each genome (solvable is then null).")
-def enumerate_command(space_ref, as_json, write_dir, no_assemble) -> None:
+def enumerate_command(space_ref, json_out, write_dir, no_assemble) -> None:
     """Enumerate every valid topology of a design space, with class, name and solvability."""
     from .outputs import check_folder
     from .report import enumeration_report
 
     check_folder(write_dir, "--write")
+    check_json(json_out, inputs=(space_ref,))
     report = enumeration_report(space_ref, assemble_each=not no_assemble, write_dir=write_dir)
-    if as_json:
-        _emit_json(report)
-        return
-    click.echo(f"space: {report['space']} ({report['length']} characters)")
-    for ones, count in report["by_ones"].items():
-        click.echo(f"  {ones} ones: {count}")
-    click.echo(f"total: {report['total']}")
-    for row in report["genomes"]:
-        flag = {True: "solvable", False: "no_solution", None: "-"}[row["solvable"]]
-        click.echo(f"{row['genome']}  {row['class']:<24} {flag:<11} {row['name']}")
+
+    def text() -> None:
+        click.echo(f"space: {report['space']} ({report['length']} characters)")
+        for ones, count in report["by_ones"].items():
+            click.echo(f"  {ones} ones: {count}")
+        click.echo(f"total: {report['total']}")
+        for row in report["genomes"]:
+            flag = {True: "solvable", False: "no_solution", None: "-"}[row["solvable"]]
+            click.echo(f"{row['genome']}  {row['class']:<24} {flag:<11} {row['name']}")
+
+    emit(report, json_out, text)
 
 
 @cli.command("draw")
@@ -217,16 +256,20 @@ def enumerate_command(space_ref, as_json, write_dir, no_assemble) -> None:
 @click.option("--genome", default=None, help="Draw this genome instead of a topology file.")
 @click.option("--space", "space_ref", default=None, help="Design space of the genome (default: thesis).")
 @click.option("-o", "--output", "output", required=True, type=click.Path(), help="Image file (.png or .svg).")
-def draw_command(topology, genome, space_ref, output) -> None:
-    """Draw a topology: components, the shafts and the bus that join them."""
+@json_option
+def draw_command(topology, genome, space_ref, output, json_out) -> None:
+    """Draw a topology: components, the shafts and the bus that join them, without crossings
+    where the graph allows (the JSON gives the layout)."""
     from .draw import draw_topology
     from .outputs import check_file, kept_on_failure
 
-    check_file(output, "-o")
+    check_file(output, "-o", inputs=(topology,))
+    check_json(json_out, inputs=(topology, output))
     topology = _topology_argument(topology, genome, space_ref)
     with kept_on_failure(output, "-o", "nothing else was computed"):
-        draw_topology(topology, output)
-    click.echo(f"wrote {output}")
+        drawn = draw_topology(topology, output)
+    emit({"wrote": str(output), "topology": topology.name, **drawn.to_json()}, json_out,
+         lambda: click.echo(f"wrote {output}"))
 
 
 def _topology_argument(topology, genome, space_ref):
@@ -241,6 +284,12 @@ def _topology_argument(topology, genome, space_ref):
     if space_ref is not None:
         raise InputError("--space goes with --genome (a topology file names its own space)", field="--space")
     return load_topology(topology)
+
+
+def plot_format_option(command):
+    """``--plot-format``: PNG, SVG or both for the files of ``--plot``."""
+    return click.option("--plot-format", "plot_format", type=click.Choice(["png", "svg", "png,svg"]), default="png",
+                        help="Format of the --plot files.")(command)
 
 
 def _memory_option(command):
@@ -263,18 +312,19 @@ def _memory_option(command):
 @click.option("--cycle", "cycle_name", default=None, help="Cycle name or file (default: the topology's, else hwfet).")
 @click.option("--grid", "grid", multiple=True, metavar="STATE=N", help="Grid points of a state, e.g. bat.soc=2001.")
 @click.option("--controls", "controls", default=None, type=click.Path(), help="Replay this control sequence (CSV).")
-@click.option("--json", "json_out", default=None, type=click.Path(), help="Write the result as JSON ('-': stdout).")
+@json_option
 @click.option("--csv", "csv_out", default=None, type=click.Path(), help="Write the time series as CSV.")
-@click.option("--plot", "plot_dir", default=None, type=click.Path(), help="Write PNG plots into this directory.")
+@click.option("--plot", "plot_dir", default=None, type=click.Path(), help="Write the run's plots into this directory.")
+@plot_format_option
 @click.option("--accessory-w", "accessory_w", default=None, type=float, help="Constant accessory load on the bus [W].")
 @click.option("--variant", default=None, help="Alternative state transition, e.g. 'nominal' (thesis: fixed voltage).")
 @click.option("--points", "points", multiple=True, metavar="CONTROL=N",
               help="Grid points of a control over the topology's, e.g. ice.shaft.torque=41.")
 @_memory_option
-def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_out, csv_out, plot_dir, accessory_w,
-                variant, points) -> None:
+def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_out, csv_out, plot_dir, plot_format,
+                accessory_w, variant, points) -> None:
     """Optimal energy management of TOPOLOGY (or --genome) over a cycle by dynamic programming."""
-    from .outputs import check_file, check_folder, json_safe, kept_on_failure, write_text
+    from .outputs import check_file, check_folder, kept_on_failure
     from .runner import run
 
     inputs = (topology, controls, cycle_name if cycle_name and Path(cycle_name).is_file() else None)
@@ -286,12 +336,7 @@ def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_ou
         _topology_argument(topology, genome, space_ref), cycle_name, grid=_grid_option(grid), controls=controls, accessory_w=accessory_w,
         variant=variant, progress=sys.stderr.isatty(), points=_grid_option(points, "--points"),
     )
-    if json_out == "-":
-        _emit_json(result.to_json())
-    else:
-        click.echo(result.summary())
-        if json_out:
-            write_text(json_out, json.dumps(json_safe(result.to_json()), indent=2, allow_nan=False), "--json")
+    emit(result.to_json(), json_out, lambda: click.echo(result.summary()))
     kept = "the run's summary is above" if json_out != "-" else "the run's JSON is above"
     if csv_out:
         with kept_on_failure(csv_out, "--csv", kept):
@@ -303,7 +348,7 @@ def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_ou
         from .plots import write_plots
 
         with kept_on_failure(plot_dir, "--plot", kept):
-            for path in write_plots(result, plot_dir):
+            for path in write_plots(result, plot_dir, formats=plot_format.split(",")):
                 click.echo(f"wrote {path}", err=True)
 
 
@@ -317,8 +362,9 @@ def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_ou
 @click.option("--gain", type=float, default=20.0, show_default=True, help="aecms: factor added per unit of state "
               "below its target.")
 @click.option("--out", "out", required=True, type=click.Path(), help="Control sequence to write (CSV).")
+@json_option
 def rule_command(topology: str, cycle_name: str | None, strategy: str, factor: float | None, gain: float,
-                 out: str) -> None:
+                 out: str, json_out: str | None) -> None:
     """Write the controls of a causal rule (replay them with ashev run --controls)."""
     from .assembly import assemble
     from .outputs import check_file, kept_on_failure
@@ -329,6 +375,7 @@ def rule_command(topology: str, cycle_name: str | None, strategy: str, factor: f
     from .topology import load_topology
 
     check_file(out, "--out", stdout=False, inputs=(topology, cycle_name))
+    check_json(json_out, inputs=(topology, cycle_name, out))
     if strategy == "aecms" and factor is None:
         raise InputError("the adaptive rule needs its equivalence factor, fixed in advance", field="--factor")
     if strategy == "aecms":
@@ -339,29 +386,35 @@ def rule_command(topology: str, cycle_name: str | None, strategy: str, factor: f
     if model.status != "ok":
         raise InputError(f"the topology has status {model.status}", file=topo.source)
     table = build_table(model, cycle, topology_grid_settings(model))
+    settings: dict[str, Any] = {}
     if strategy == "aecms":
         combos, final = adaptive_ecms(table, dp_options(topo), factor=factor, gain=gain)
+        settings = {"factor": factor, "gain": gain}
         detail = f"factor {factor:g}, gain {gain:g}, "
     elif strategy == "ecms":
         combos, final, factor = ecms(table, dp_options(topo))
+        settings = {"factor": factor}
         detail = f"equivalence factor {factor:.4f}, "
     else:
         combos, final = thermostat(table, dp_options(topo))
         detail = ""
     with kept_on_failure(out, "--out", "nothing is written; rerun with another file"):
         write_controls(out, cycle.time_s, controls_from_combinations(table, combos))
-    click.echo(f"wrote {out}: {strategy}, {detail}final state {final:.5f}")
+    summary = {"wrote": str(out), "topology": topo.name, "cycle": cycle.name, "strategy": strategy, **settings,
+               "final_state": float(final)}
+    emit(summary, json_out, lambda: click.echo(f"wrote {out}: {strategy}, {detail}final state {final:.5f}"))
 
 
 @cli.command("performance")
 @click.argument("topology")
-@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
-def performance_command(topology: str, as_json: bool) -> None:
+@json_option
+def performance_command(topology: str, json_out: str | None) -> None:
     """Quasi-static performance of TOPOLOGY from its components' limits: 0-100 km/h, top speed, grades."""
     from .assembly import assemble
     from .performance import gradeability, time_to_speed, top_speed
     from .topology import load_topology
 
+    check_json(json_out, inputs=(topology,))
     topo = load_topology(topology)
     model = assemble(topo)
     if model.status != "ok":
@@ -381,24 +434,25 @@ def performance_command(topology: str, as_json: bool) -> None:
     published = topo.spec.published.model_dump(exclude_none=True) if topo.spec.published is not None else {}
     if published:
         result["published"] = published
-    if as_json:
-        _emit_json(result)
-        return
 
     def beside(key: str) -> str:
         figure = published.get(key)
         return f"; published {figure['value']:g} ({figure['source']})" if figure else ""
 
-    zero = result["zero_to_100_kmh_s"]
-    click.echo(f"topology: {result['topology']}")
-    click.echo(f"0-100 km/h: {zero:.2f} s (limited by {', '.join(limited)}){beside('zero_to_100_kmh_s')}"
-               if zero is not None else f"0-100 km/h: not reached (no acceleration above {result['reached_kmh']} km/h)")
-    if result["zero_to_60_mph_s"] is not None:
-        click.echo(f"0-60 mph: {result['zero_to_60_mph_s']:.2f} s{beside('zero_to_60_mph_s')}")
-    click.echo(f"top speed: {result['top_speed_kmh']} km/h (sustained: the store is not drawn down)"
-               f"{beside('top_speed_kmh')}")
-    for speed, grade in result["grade_pct"].items():
-        click.echo(f"grade held at {speed}: {grade} %" + ("; published: none found" if published else ""))
+    def text() -> None:
+        zero = result["zero_to_100_kmh_s"]
+        click.echo(f"topology: {result['topology']}")
+        click.echo(f"0-100 km/h: {zero:.2f} s (limited by {', '.join(limited)}){beside('zero_to_100_kmh_s')}"
+                   if zero is not None
+                   else f"0-100 km/h: not reached (no acceleration above {result['reached_kmh']} km/h)")
+        if result["zero_to_60_mph_s"] is not None:
+            click.echo(f"0-60 mph: {result['zero_to_60_mph_s']:.2f} s{beside('zero_to_60_mph_s')}")
+        click.echo(f"top speed: {result['top_speed_kmh']} km/h (sustained: the store is not drawn down)"
+                   f"{beside('top_speed_kmh')}")
+        for speed, grade in result["grade_pct"].items():
+            click.echo(f"grade held at {speed}: {grade} %" + ("; published: none found" if published else ""))
+
+    emit(result, json_out, text)
 
 
 def _finite_option(value: float | None, option: str, *, minimum: float | None = None) -> None:
@@ -456,9 +510,10 @@ def _scalable(names, components, option: str) -> None:
                    "grade=6@100 (per cent at km/h).")
 @click.option("--requirements", "requirements_use", type=click.Choice(["constrain", "report"]), default="constrain",
               show_default=True, help="Constrain the search with the requirements, or only report the optimum's.")
+@json_option
 @_memory_option
 def size_command(topology, genome, space_ref, cycle_name, variables, bounds, tolerance, max_iterations, initial_step,
-                 complete_poll, grid, require, requirements_use) -> None:
+                 complete_poll, grid, require, requirements_use, json_out) -> None:
     """Size components by pattern search on the score of ashev run (Table 7.1)."""
     from .runner import requirement_lines, run
     from .sizing import SizingSpec, size
@@ -466,6 +521,7 @@ def size_command(topology, genome, space_ref, cycle_name, variables, bounds, tol
 
     _finite_option(tolerance, "--tolerance")
     _finite_option(initial_step, "--initial-step")
+    check_json(json_out, inputs=(topology, cycle_name))
     base = _topology_argument(topology, genome, space_ref)
     present = list(dict.fromkeys(v for v in variables.split(",") if v and v in base.instances))  # each once
     if not present:
@@ -498,26 +554,28 @@ def size_command(topology, genome, space_ref, cycle_name, variables, bounds, tol
         return result.score
 
     outcome = size(evaluate, spec)
-    click.echo("optimum: " + ", ".join(f"{k}={v:.4g}" for k, v in outcome.optimum.items()))
-    click.echo(f"score: {outcome.score:.3f}")
-    click.echo(f"evaluations: {outcome.evaluations} (iterations {outcome.iterations})")
-    for where in outcome.on_bounds(spec):
-        click.echo(f"on a bound: {where} (the best design may lie beyond it)")
-    if requirements is None:
-        return
-    status, checks = checked[tuple(sorted(outcome.optimum.items()))]
-    if requirements_use == "report":  # not part of the search: check the optimum now
-        from .assembly import assemble
-        from .performance import check_requirements
+    found: dict[str, Any] = {"optimum": dict(outcome.optimum), "score": outcome.score,
+                             "evaluations": outcome.evaluations, "iterations": outcome.iterations,
+                             "on_bounds": list(outcome.on_bounds(spec))}
+    lines = ["optimum: " + ", ".join(f"{k}={v:.4g}" for k, v in outcome.optimum.items()),
+             f"score: {outcome.score:.3f}", f"evaluations: {outcome.evaluations} (iterations {outcome.iterations})"]
+    lines += [f"on a bound: {where} (the best design may lie beyond it)" for where in found["on_bounds"]]
+    if requirements is not None:
+        status, checks = checked[tuple(sorted(outcome.optimum.items()))]
+        if requirements_use == "report":  # not part of the search: check the optimum now
+            from .assembly import assemble
+            from .performance import check_requirements
 
-        checks = check_requirements(assemble(design(outcome.optimum)), requirements)
-        missed = [c["name"] for c in checks if not c["met"]]
-        click.echo("the requirements did not constrain the search; the optimum "
-                   + (f"misses {', '.join(missed)}" if missed else "meets them all"))
-    else:
-        click.echo(f"status of the optimum: {status}")
-    for line in requirement_lines(checks):
-        click.echo(line)
+            checks = check_requirements(assemble(design(outcome.optimum)), requirements)
+            missed = [c["name"] for c in checks if not c["met"]]
+            lines.append("the requirements did not constrain the search; the optimum "
+                         + (f"misses {', '.join(missed)}" if missed else "meets them all"))
+        else:
+            found["status"] = status
+            lines.append(f"status of the optimum: {status}")
+        found["requirements"] = checks
+        lines += requirement_lines(checks)
+    emit(found, json_out, lambda: click.echo("\n".join(lines)))
 
 
 @cli.command("screen")
@@ -525,46 +583,59 @@ def size_command(topology, genome, space_ref, cycle_name, variables, bounds, tol
 @click.option("--db", "db", required=True, type=click.Path(), help="SQLite results store (created or resumed).")
 @click.option("--workers", default=1, show_default=True, type=click.IntRange(min=1), help="Local worker processes.")
 @click.option("--scheduler", default=None, help="Address of a Dask distributed scheduler (instead of local workers).")
+@json_option
 @_memory_option
-def screen_command(plan, db, workers, scheduler) -> None:
+def screen_command(plan, db, workers, scheduler, json_out) -> None:
     """Run a multi-stage screening plan; resumes from the store without recomputing."""
     from .outputs import check_file
     from .screening import load_plan, screen
     from .store import Store
 
     check_file(db, "--db")
+    check_json(json_out, inputs=(plan, db))
     loaded = load_plan(plan)
     store = Store(db)
     try:
         result = screen(loaded, store, workers=workers, scheduler=scheduler, progress=sys.stderr.isatty())
     finally:
         store.close()
-    for stage, counts in result.stages.items():
-        click.echo(f"stage {stage}: {counts['entered']} -> {counts['passed']} kept ({result.wall_s[stage]:.1f} s)")
-    click.echo(f"evaluated={result.evaluated} reused={result.reused}")
+    summary = {"plan": loaded.name, "db": str(db),
+               "stages": {stage: {"entered": counts["entered"], "kept": counts["passed"], "wall_s": result.wall_s[stage]}
+                          for stage, counts in result.stages.items()},
+               "evaluated": result.evaluated, "reused": result.reused}
+
+    def text() -> None:
+        for stage, counts in summary["stages"].items():
+            click.echo(f"stage {stage}: {counts['entered']} -> {counts['kept']} kept ({counts['wall_s']:.1f} s)")
+        click.echo(f"evaluated={result.evaluated} reused={result.reused}")
+
+    emit(summary, json_out, text)
 
 
 @cli.command("results")
 @click.argument("db", type=click.Path(exists=True, dir_okay=False))
 @click.option("--plot", "plot_dir", default=None, type=click.Path(),
               help="Write the ranked-fuel plots and the best topology's DP plots here.")
-@click.option("--json", "as_json", is_flag=True, help="Print JSON.")
-def results_command(db, plot_dir, as_json) -> None:
+@plot_format_option
+@json_option
+def results_command(db, plot_dir, plot_format, json_out) -> None:
     """Tables of a screening store like thesis Tables 7.2/7.3, the ranked-fuel plots (Fig. 7.3)
     and the best topology's DP plots."""
     from .report import results_report
 
-    report = results_report(db, plot_dir)
-    if as_json:
-        _emit_json(report)
-        return
-    for stage in report["stages"]:
-        click.echo(f"stage {stage['stage']} ({stage['plan']}): {stage['passed']} of {len(stage['rows'])} kept "
-                   "for the next stage")
-        for i, row in enumerate(stage["rows"][:25], 1):
-            scales = ", ".join(f"{k}={v:.2f}" for k, v in sorted(row["scales"].items())) or "baseline"
-            click.echo(f"  {i:>3} {row['genome']} {row['status']:<15} {row['score']:>9.2f}  {row['class']:<24} "
-                       f"[{scales}]  {row['name']}")
+    check_json(json_out, inputs=(db,))
+    report = results_report(db, plot_dir, formats=plot_format.split(","))
+
+    def text() -> None:
+        for stage in report["stages"]:
+            click.echo(f"stage {stage['stage']} ({stage['plan']}): {stage['passed']} of {len(stage['rows'])} kept "
+                       "for the next stage")
+            for i, row in enumerate(stage["rows"][:25], 1):
+                scales = ", ".join(f"{k}={v:.2f}" for k, v in sorted(row["scales"].items())) or "baseline"
+                click.echo(f"  {i:>3} {row['genome']} {row['status']:<15} {row['score']:>9.2f}  {row['class']:<24} "
+                           f"[{scales}]  {row['name']}")
+
+    emit(report, json_out, text)
 
 
 def _add_plugin_commands() -> None:
@@ -607,6 +678,17 @@ def main(argv: list[str] | None = None) -> int:
             os.environ[MEMORY_ENV] = limit
 
 
+def _json_hint(exc: click.ClickException, argv: list[str] | None) -> str:
+    """``--json`` takes the word after it as its file: ``ashev equations --json prius`` misses
+    its argument. Say so, since click's message alone points nowhere near the cause."""
+    args = list(sys.argv[1:] if argv is None else argv)
+    if isinstance(exc, click.MissingParameter) and "--json" in args[:-1]:
+        taken = args[args.index("--json") + 1]
+        if not taken.startswith("-"):
+            return f" (--json took {taken!r} as the file to write: give the arguments first, or --json PATH)"
+    return ""
+
+
 def _main(argv: list[str] | None) -> int:
     try:
         _add_plugin_commands()
@@ -615,7 +697,7 @@ def _main(argv: list[str] | None) -> int:
         click.echo("aborted", err=True)
         return 130
     except click.ClickException as exc:  # one line, as every input error (no usage block)
-        click.echo(f"error: {exc.format_message()}", err=True)
+        click.echo(f"error: {exc.format_message()}{_json_hint(exc, argv)}", err=True)
         return exc.exit_code
     except InputError as exc:
         click.echo(f"error: {exc}", err=True)

@@ -361,6 +361,9 @@ class Component:
     scalable
         Whether a scale factor means anything for the type (a vehicle body's does not: its
         parameters say what it is); a topology that scales one that does not is refused.
+    mover
+        Whether the type turns energy into motion (an engine, a motor): a run's trajectory
+        plot draws the torque and speed of its rotational ports.
     """
 
     type_name: ClassVar[str]
@@ -371,6 +374,7 @@ class Component:
     runtime_parameters: ClassVar[tuple[str, ...]] = ()
     description: ClassVar[str] = ""
     scalable: ClassVar[bool] = True  # False: a scale factor would change nothing, so one is refused
+    mover: ClassVar[bool] = False
 
     def __init__(self, name: str, parameters: ComponentParameters, scale: float = 1.0):
         self.name = name

@@ -53,12 +53,17 @@ def ashev_topology_dirs() -> Sequence[Path]:
 
 
 @hookspec
-def ashev_component_plots(component: "Component", series: dict, directory: Path) -> Sequence[Path]:
-    """Plots of one component along a run (an engine map with its operating points).
+def ashev_component_plots(component: "Component", series: dict, directory: Path,
+                          formats: Sequence[str]) -> Sequence[Path]:
+    """Plots of one component along a run (an engine's map, a machine's efficiency map, each
+    with the run's operating points).
 
     Receives a component instance, the run's time series (variable name -> array, one value
-    per step) and the directory to write into. Returns the files written, or an empty
-    sequence for components the plugin does not own; results of all plugins are collected.
+    per step), the directory to write into and the formats asked for (``"png"``, ``"svg"``;
+    ``ashev.plots.save_figure`` writes a figure in them). Returns the files written, or an
+    empty sequence for components the plugin does not own; results of all plugins are
+    collected. An implementation may leave ``formats`` out of its signature (pluggy passes
+    only the arguments it names): it then writes what it likes.
     """
 
 

@@ -1,16 +1,27 @@
-"""Plots of a run (thesis Fig. 7.6 style), and the plugins' component plots through a hook.
+"""Plots of a run (thesis Fig. 7.6 style) and of a screen, and the plugins' component plots
+through a hook.
 
-matplotlib is imported here only, with the non-interactive Agg backend.
+Every plot labels its axes with units and keeps its legend outside the axes, so that no legend
+hides data. Plots are written as PNG, SVG or both (``formats``). matplotlib is imported here
+only, with the non-interactive Agg backend.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Iterable, Sequence
 
 import numpy as np
 
+from .units import series_units
 
-def _pyplot():
+FORMATS = ("png", "svg")
+RPM_PER_RAD_S = 60.0 / (2.0 * np.pi)
+FAILED_COLOUR = "#c0392b"
+
+
+def pyplot():
+    """matplotlib's pyplot with the Agg backend (no display is needed)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -19,84 +30,202 @@ def _pyplot():
     return plt
 
 
-def write_plots(result, directory: str | Path, plugin_manager=None) -> list[Path]:
-    """Write the run's PNG plots into ``directory``; returns the files written."""
-    plt = _pyplot()
+def check_formats(formats: Iterable[str]) -> tuple[str, ...]:
+    """The plot formats asked for, each once; an unknown one is an input error."""
+    from .errors import InputError
+
+    chosen = tuple(dict.fromkeys(f.lower().lstrip(".") for f in formats))
+    unknown = [f for f in chosen if f not in FORMATS]
+    if unknown or not chosen:
+        raise InputError(f"plots are written as {' or '.join(FORMATS)}, not {unknown[0] if unknown else 'nothing'!r}",
+                         field="--plot-format")
+    return chosen
+
+
+def save_figure(figure, stem: str | Path, formats: Sequence[str] = ("png",)) -> list[Path]:
+    """Write ``figure`` as ``stem.png`` and/or ``stem.svg`` (legends outside the axes included)
+    and close it; returns the files written.
+
+    Args:
+        figure: a matplotlib figure.
+        stem: the path without its suffix.
+        formats: ``"png"``, ``"svg"`` or both.
+    """
+    plt = pyplot()
+    paths = []
+    try:
+        for fmt in formats:
+            path = Path(f"{stem}.{fmt}")
+            figure.savefig(path, dpi=110, bbox_inches="tight")
+            paths.append(path)
+    finally:
+        plt.close(figure)
+    return paths
+
+
+def _outside_legend(ax, **kwargs) -> None:
+    """A legend to the right of the axes: it never covers a curve."""
+    handles, labels = ax.get_legend_handles_labels()
+    if handles:
+        ax.legend(handles, labels, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize="small", frameon=False,
+                  borderaxespad=0.0, **kwargs)
+
+
+def _movers(model):
+    """(component, port) of every rotational port of the components that turn energy into
+    motion (``Component.mover``: engines, motors)."""
+    return [(c, port) for c in model.topology.instances.values() if getattr(c, "mover", False)
+            for port in c.ports if port.domain == "rotational"]
+
+
+def _storages(model):
+    """Components with a continuous state (a battery's state of charge, a capacitor's)."""
+    return [c for c in model.topology.instances.values() if any(not s.discrete for s in c.states())]
+
+
+def trajectory_plot(result, stem: Path, formats: Sequence[str] = ("png",)) -> list[Path]:
+    """The run along the cycle: speed; the movers' torques and speeds; the storages' power and
+    state; the cumulative costs."""
+    from .component import port_power
+
+    plt = pyplot()
+    series, model = result.series, result.model
+    time_s = series["time_s"]
+    units = series_units(model, series)
+    movers, storages = _movers(model), _storages(model)
+    state_units: dict[str, list[str]] = {}
+    for component in storages:
+        for state in component.states():
+            name = component.dotted(state.name)
+            if not state.discrete and name in series:
+                state_units.setdefault(state.unit or "-", []).append(name)
+    panels = ["speed"] + (["torque", "rotor"] if movers else []) + (["power"] if storages else [])
+    panels += [f"state:{unit}" for unit in state_units] + ["cost"]
+    heights = [2.2 if p != "speed" else 1.6 for p in panels]
+    fig, axes = plt.subplots(len(panels), 1, figsize=(11, sum(heights) + 0.8), sharex=True,
+                             gridspec_kw={"height_ratios": heights})
+    axes = np.atleast_1d(axes)
+    panel = dict(zip(panels, axes))
+
+    ax = panel["speed"]
+    ax.plot(time_s, series["speed_m_per_s"] * 3.6, color="0.3", label="vehicle speed (cycle)")
+    ax.set_ylabel("speed [km/h]")
+    fuel = ", ".join(f"{name} {value:.4g}" for name, value in (result.costs or {}).items())
+    ax.set_title(f"{result.topology} on {result.cycle}: {result.status}, score {result.score:.1f}"
+                 + (f" ({fuel})" if fuel else ""), fontsize=10)
+    _outside_legend(ax)
+
+    if movers:
+        for component, port in movers:
+            through, across = (component.dotted(v) for v in component.port_variables(port.name))
+            label = component.dotted(port.name)
+            panel["torque"].plot(time_s, series[through], lw=0.9, label=label)
+            panel["rotor"].plot(time_s, np.asarray(series[across]) * RPM_PER_RAD_S, lw=0.9, label=label)
+        panel["torque"].set_ylabel(f"torque [{units.get(through, 'N*m')}]")
+        panel["rotor"].set_ylabel("speed [rpm]")
+        for key in ("torque", "rotor"):
+            panel[key].axhline(0.0, color="0.75", lw=0.6, zorder=0)
+            _outside_legend(panel[key])
+
+    if storages:
+        ax = panel["power"]
+        for component in storages:
+            ax.plot(time_s, port_power(component, series) / 1e3, lw=0.9, label=f"{component.name} (discharging > 0)")
+        ax.axhline(0.0, color="0.75", lw=0.6, zorder=0)
+        ax.set_ylabel("power [kW]")
+        _outside_legend(ax)
+    for unit, names in state_units.items():
+        ax = panel[f"state:{unit}"]
+        for name in names:
+            component, local = name.split(".", 1)
+            declared = next(s for s in model.topology.instances[component].states() if s.name == local)
+            ax.plot(time_s, series[name], lw=1.0, label=f"{name}: {declared.description or local}")
+            if declared.target is not None:
+                ax.axhline(declared.target, color="0.5", lw=0.7, ls="--", label=f"{name} target")
+        first = names[0].split(".", 1)
+        declared = next(s for s in model.topology.instances[first[0]].states() if s.name == first[1])
+        ax.set_ylabel(f"{declared.description or 'state'} [{unit}]" if len(names) == 1 else f"state [{unit}]")
+        _outside_legend(ax)
+
+    ax = panel["cost"]
+    for component in model.topology.instances.values():
+        for cost in component.costs():
+            spent = np.nan_to_num(np.asarray(series[component.dotted(cost.rate)], float)) * result.table.dt_s
+            for state in component.states():  # what changing a state spends of this cost (an engine start)
+                if state.change_cost_adds_to == cost.name:
+                    spent = spent + np.asarray(series.get(f"{component.dotted(state.name)}.change_cost", 0.0))
+            ax.plot(time_s, np.cumsum(spent), label=f"{component.dotted(cost.name)} [{cost.unit}]")
+    ax.set_ylabel("cumulative cost")
+    ax.set_xlabel("time [s]")
+    _outside_legend(ax)
+    fig.align_ylabels(axes)
+    fig.tight_layout()
+    return save_figure(fig, stem, formats)
+
+
+def discrete_plot(result, stem: Path, formats: Sequence[str] = ("png",)) -> list[Path]:
+    """The discrete controls (modes, gears) along the cycle, one panel each, their choices named."""
+    plt = pyplot()
+    series, model = result.series, result.model
+    specs = model.control_specs()
+    names = [n for n in model.controls if specs[n].discrete and n in series]
+    if not names:
+        return []
+    fig, axes = plt.subplots(len(names), 1, figsize=(11, 1.2 + 1.4 * len(names)), sharex=True)
+    axes = np.atleast_1d(axes)
+    for ax, name in zip(axes, names):
+        component = model.topology.instances[name.split(".", 1)[0]]
+        values = np.asarray(series[name], dtype=float)
+        ax.step(series["time_s"], values, where="post", lw=0.9, label=name)
+        choices = list(specs[name].choices or ())
+        if name == component.dotted("mode") and component.modes:
+            ax.set_yticks(range(len(component.modes)), component.modes, fontsize=8)
+            ax.set_ylabel(f"{name}\n(mode)", fontsize=9)
+        else:
+            ax.set_yticks(choices, [f"{c:g}" for c in choices], fontsize=8)
+            ax.set_ylabel(f"{name}\n[{series_units(model, [name])[name]}]", fontsize=9)
+        _outside_legend(ax)
+    axes[-1].set_xlabel("time [s]")
+    axes[0].set_title(f"{result.topology} on {result.cycle}: discrete controls", fontsize=10)
+    fig.tight_layout()
+    return save_figure(fig, stem, formats)
+
+
+def write_plots(result, directory: str | Path, plugin_manager=None, formats: Sequence[str] = ("png",)) -> list[Path]:
+    """Write the run's plots into ``directory``; returns the files written.
+
+    Args:
+        result: a :class:`ashev.runner.RunResult` with a trajectory.
+        directory: the folder to write into (created if missing).
+        plugin_manager: the plugins asked for component plots (default: the installed ones).
+        formats: ``"png"``, ``"svg"`` or both.
+    """
+    formats = check_formats(formats)
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
-    series = result.series
-    if not series:
+    if not result.series:
         return []
-    time_s = series["time_s"]
-    model = result.model
-    written = []
-
-    states = [name for name in result.states if name in series]
-    fig, axes = plt.subplots(3, 1, figsize=(9, 9), sharex=True)
-    ax = axes[0]
-    ax.plot(time_s, series["speed_m_per_s"] * 3.6, color="0.4", label="speed")
-    ax.set_ylabel("speed [km/h]")
-    if states:
-        twin = ax.twinx()
-        for name in states:
-            twin.plot(time_s, series[name], label=name)
-        twin.set_ylabel("state")
-        twin.legend(loc="upper right")
-    ax.set_title(f"{result.topology} on {result.cycle}: {result.status}, score {result.score:.1f}")
-    rates = [(c, cost) for c in model.topology.instances.values() for cost in c.costs()]
-    for component, cost in rates:
-        spent = np.nan_to_num(series[component.dotted(cost.rate)]) * result.table.dt_s
-        for state in component.states():  # what changing a state spends of this cost (an engine start)
-            if state.change_cost_adds_to == cost.name:
-                spent = spent + series.get(f"{component.dotted(state.name)}.change_cost", 0.0)
-        cumulative = np.cumsum(spent)
-        axes[1].plot(time_s, cumulative, label=f"{component.dotted(cost.name)} [{cost.unit}]")
-    axes[1].set_ylabel("cumulative cost")
-    axes[1].legend(loc="upper left")
-    for component in model.topology.instances.values():
-        for port in component.ports:
-            through, _ = component.port_variables(port.name)
-            if port.domain == "rotational":
-                axes[2].plot(time_s, series[component.dotted(through)], label=component.dotted(port.name), lw=0.8)
-    axes[2].set_ylabel("torque [N*m]")
-    axes[2].set_xlabel("time [s]")
-    axes[2].legend(loc="upper right", fontsize="small", ncol=2)
-    fig.tight_layout()
-    path = directory / "trajectory.png"
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    written.append(path)
-
-    discrete = [n for n in model.controls if model.control_specs()[n].discrete and n in series]
-    if discrete:
-        fig, ax = plt.subplots(figsize=(9, 3))
-        for name in discrete:
-            ax.step(time_s, series[name], where="post", label=name)
-        ax.set_xlabel("time [s]")
-        ax.legend()
-        fig.tight_layout()
-        path = directory / "discrete_controls.png"
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
-        written.append(path)
-
+    written = trajectory_plot(result, directory / "trajectory", formats)
+    written += discrete_plot(result, directory / "discrete_controls", formats)
     if result.energy_kwh:
-        written.append(energy_plot(result.energy_kwh, directory / "energy.png", plt,
-                                   title=f"{result.topology} on {result.cycle}: where the energy went"))
-
+        written += energy_plot(result.energy_kwh, directory / "energy", formats,
+                               title=f"{result.topology} on {result.cycle}: where the energy went")
     if plugin_manager is None:
         from .plugins import get_plugin_manager
 
         plugin_manager = get_plugin_manager()
-    for component in model.topology.instances.values():
-        for files in plugin_manager.hook.ashev_component_plots(component=component, series=series, directory=directory):
+    for component in result.model.topology.instances.values():
+        for files in plugin_manager.hook.ashev_component_plots(component=component, series=result.series,
+                                                                directory=directory, formats=formats):
             written.extend(Path(f) for f in files or ())
     return written
 
 
-def energy_plot(report, path: Path, plt, *, title: str = "energy audit") -> Path:
-    """The energy audit as two stacked bars, what went in and what came out [kWh]; a negative
-    input (a storage that ends fuller) is drawn as an output, and the other way round."""
+def energy_plot(report, stem: Path, formats: Sequence[str] = ("png",), *, title: str = "energy audit") -> list[Path]:
+    """The energy audit as two stacked bars, what went in and what came out [kWh], each term
+    named in the legend with its value; a negative input (a storage that ends fuller) is drawn
+    as an output, and the other way round."""
+    plt = pyplot()
     sides = {0: [], 1: []}
     for x, role in ((0, "input"), (1, "output")):
         for name, kwh in report[role].items():
@@ -110,14 +239,82 @@ def energy_plot(report, path: Path, plt, *, title: str = "energy audit") -> Path
     for x, items in sides.items():
         bottom = 0.0
         for i, (name, kwh) in enumerate(sorted(items, key=lambda item: -item[1])):
-            ax.bar(x, kwh, bottom=bottom, color=colours[(2 * i + x) % len(colours)], edgecolor="white", width=0.6)
-            if kwh > 0.025 * total:
-                ax.text(x, bottom + kwh / 2, f"{name}  {kwh:.3f}", ha="center", va="center", fontsize=8)
+            ax.bar(x, kwh, bottom=bottom, color=colours[(2 * i + x) % len(colours)], edgecolor="white", width=0.6,
+                   label=f"{'in' if x == 0 else 'out'}: {name} {kwh:.3f} kWh")
+            if kwh > 0.04 * total:
+                ax.text(x, bottom + kwh / 2, f"{kwh:.3f}", ha="center", va="center", fontsize=8)
             bottom += kwh
     ax.set_xticks([0, 1], ["in", "out"])
+    ax.set_xlabel("side of the balance")
     ax.set_ylabel("energy [kWh]")
     ax.set_title(f"{title}\nimbalance {report['imbalance_pct']:+.3f} %", fontsize=10)
+    _outside_legend(ax)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return save_figure(fig, stem, formats)
+
+
+def ranked_plot(rows: Sequence[dict], stem: Path, title: str, formats: Sequence[str] = ("png",), *,
+                feasible: Iterable[str] = ("pass",), most: int = 40) -> list[Path]:
+    """A stage's designs ranked by score as a labelled dot chart, best at the top: the feasible
+    ones on a scale of their own (a failed design's score of thousands would flatten them), the
+    failed ones apart, counted by status.
+
+    Args:
+        rows: the stage's rows (``genome``, ``status``, ``score``, ``name``), any order.
+        stem: the path without its suffix.
+        title: the heading.
+        formats: ``"png"``, ``"svg"`` or both.
+        feasible: the statuses whose score is a fuel figure.
+        most: how many of the best feasible designs are drawn (and named); the rest are counted.
+    """
+    plt = pyplot()
+    feasible = set(feasible)
+    ranked = sorted(rows, key=lambda r: (r["score"], r["genome"]))
+    good = [r for r in ranked if r["status"] in feasible]
+    failed = [r for r in ranked if r["status"] not in feasible]
+    shown = good[:most]
+    height = max(3.0, 0.28 * len(shown) + 1.6)
+    fig, (ax, side) = plt.subplots(1, 2, figsize=(12, height), gridspec_kw={"width_ratios": [4, 1.3]})
+    if shown:
+        positions = np.arange(len(shown))
+        scores = [r["score"] for r in shown]
+        ax.hlines(positions, min(scores), scores, color="0.85", lw=0.8, zorder=1)
+        ax.scatter(scores, positions, s=28, color="#1f77b4", zorder=3)
+        labels = []
+        for rank, row in enumerate(shown, 1):
+            label = row.get("name") or row["genome"]
+            labels.append(f"{rank}. {label[:58] + '...' if len(label) > 60 else label}")
+        ax.set_yticks(positions, labels, fontsize=7.5)
+        ax.invert_yaxis()
+        for position, score in zip(positions, scores):
+            ax.text(score, position, f"  {score:.1f}", va="center", fontsize=7)
+        span = max(scores) - min(scores)
+        ax.set_xlim(min(scores) - 0.05 * span - 0.5, max(scores) + 0.12 * span + 1.0)
+    else:
+        ax.text(0.5, 0.5, "no feasible design", ha="center", va="center", transform=ax.transAxes)
+        ax.set_yticks([])
+    more = f"; {len(good) - len(shown)} more not drawn" if len(good) > len(shown) else ""
+    ax.set_xlabel("score [g] (fuel, plus any state-of-charge penalty)")
+    ax.set_title(f"{title}: {len(good)} feasible{more}", fontsize=10)
+    ax.grid(axis="x", alpha=0.3)
+    statuses: dict[str, int] = {}
+    for row in failed:
+        statuses[row["status"]] = statuses.get(row["status"], 0) + 1
+    if statuses:
+        names = list(statuses)
+        side.barh(range(len(names)), [statuses[n] for n in names], color=FAILED_COLOUR, height=0.6)
+        side.set_yticks(range(len(names)), names, fontsize=8)
+        side.invert_yaxis()
+        for i, name in enumerate(names):
+            side.text(statuses[name], i, f" {statuses[name]}", va="center", fontsize=8)
+        side.set_xlim(0, max(statuses.values()) * 1.35)
+        from matplotlib.ticker import MaxNLocator
+
+        side.xaxis.set_major_locator(MaxNLocator(integer=True))
+    else:
+        side.text(0.5, 0.5, "none failed", ha="center", va="center", transform=side.transAxes)
+        side.set_yticks([])
+    side.set_xlabel("designs [count]")
+    side.set_title(f"failed: {len(failed)}, by status", fontsize=9)
+    fig.tight_layout()
+    return save_figure(fig, stem, formats)

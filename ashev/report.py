@@ -191,9 +191,9 @@ def enumeration_report(space_ref=None, *, assemble_each: bool = True, write_dir=
     }
 
 
-def results_report(db, plot_dir=None) -> dict[str, Any]:
+def results_report(db, plot_dir=None, formats=("png",)) -> dict[str, Any]:
     """Every stage of a store, ranked by score; optionally the ranked-score plot of every stage
-    (Fig. 7.3) and the DP plots of the best topology of each plan's last stage."""
+    (Fig. 7.3) and the DP plots of the best topology of each plan's last stage, in ``formats``."""
     from pathlib import Path
 
     from .outputs import check_folder
@@ -215,33 +215,25 @@ def results_report(db, plot_dir=None) -> dict[str, Any]:
         report["stages"].append({"plan": plan, "stage": stage, "passed": sum(r["passed"] for r in members),
                                  "rows": members})
     if plot_dir:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
+        from .plots import ranked_plot
+        from .screening import FEASIBLE
 
         Path(plot_dir).mkdir(parents=True, exist_ok=True)
         for entry in report["stages"]:
-            fig, ax = plt.subplots(figsize=(8, 4))
-            scores = [r["score"] for r in entry["rows"]]
-            ax.plot(range(1, len(scores) + 1), scores, ".-")
-            ax.set_xlabel("topologies, ranked")
-            ax.set_ylabel("score (fuel [g] when passing)")
-            ax.set_title(f"{entry['plan']}: stage {entry['stage']}")
-            fig.tight_layout()
-            path = Path(plot_dir) / safe_name(f"ranked_{entry['plan']}_{entry['stage']}.png")
+            stem = Path(plot_dir) / safe_name(f"ranked_{entry['plan']}_{entry['stage']}")
             with kept_on_failure(plot_dir, "--plot", "the store is unchanged"):
-                fig.savefig(path, dpi=110)
-            plt.close(fig)
-            entry["plot"] = str(path)
+                paths = ranked_plot(entry["rows"], stem, f"{entry['plan']}: stage {entry['stage']}, ranked by score",
+                                    formats, feasible=FEASIBLE)
+            entry["plot"] = str(paths[0])
+            entry["plots"] = [str(p) for p in paths]
         for plan, record in records.items():
             last = [e for e in report["stages"] if e["plan"] == plan][-1]
             directory = Path(plot_dir) / safe_name(f"best_{plan}_{last['stage']}")
-            last["best_plots"] = [str(p) for p in _best_plots(plan, record, last, directory)]
+            last["best_plots"] = [str(p) for p in _best_plots(plan, record, last, directory, formats)]
     return report
 
 
-def _best_plots(plan: str, record: dict | None, entry: dict, directory) -> list:
+def _best_plots(plan: str, record: dict | None, entry: dict, directory, formats=("png",)) -> list:
     """Re-run the best feasible topology of a stage with that stage's settings; its DP plots."""
     from .plots import write_plots
     from .runner import run
@@ -253,4 +245,5 @@ def _best_plots(plan: str, record: dict | None, entry: dict, directory) -> list:
         return []
     space, stage = settings
     topology = stage_topology(space, best["genome"], best["scales"], stage)
-    return write_plots(run(topology, stage.cycle, grid=stage.grid or None, skip_unknown=True), directory)
+    return write_plots(run(topology, stage.cycle, grid=stage.grid or None, skip_unknown=True), directory,
+                       formats=formats)

@@ -133,6 +133,7 @@ class ElectricMachine(Component):
         Port("shaft", "rotational", "rotor shaft"),
         Port("terminal", "electrical", "DC terminal of machine and inverter"),
     )
+    mover = True
 
     def prepare(self) -> None:
         self.map  # the fits: a curve or map they cannot fit fails here, as the topology is read
@@ -201,3 +202,48 @@ class ElectricMachine(Component):
 @hookimpl
 def ashev_component_types():
     return [ElectricMachine]
+
+
+@hookimpl
+def ashev_component_plots(component, series, directory, formats):
+    """The efficiency map over all four quadrants (motoring where torque and speed share a
+    sign) inside the torque envelope, with the run's operating points, their area by the
+    energy converted there."""
+    if not isinstance(component, ElectricMachine):
+        return []
+    from pathlib import Path
+
+    from ashev.plots import RPM_PER_RAD_S, pyplot, save_figure
+
+    plt = pyplot()
+    top = component.map.max_speed
+    speeds = np.linspace(-top, top, 161)
+    peak = float(np.max(component.max_torque(speeds)))
+    torques = np.linspace(-peak, peak, 161)
+    w, t = np.meshgrid(speeds, torques)
+    eta = np.asarray(component.efficiency(t, w), dtype=float)
+    eta[np.abs(t) > component.max_torque(w)] = np.nan
+    eta[(np.abs(t) < 1e-9) | (np.abs(w) < 1e-9)] = np.nan
+    fig, ax = plt.subplots(figsize=(8.5, 5.5))
+    filled = ax.contourf(w * RPM_PER_RAD_S, t, eta * 100, levels=np.arange(50, 100.1, 2.5), cmap="viridis",
+                         extend="min")
+    bar = fig.colorbar(filled, ax=ax, pad=0.02)
+    bar.set_label("efficiency [%]")
+    envelope = component.max_torque(speeds)
+    ax.plot(speeds * RPM_PER_RAD_S, envelope, "k-", lw=1.0, label="torque envelope")
+    ax.plot(speeds * RPM_PER_RAD_S, -envelope, "k-", lw=1.0)
+    torque = np.asarray(series[component.dotted("shaft.torque")], dtype=float)
+    speed = np.asarray(series[component.dotted("shaft.speed")], dtype=float)
+    energy = np.abs(torque * speed)
+    used = energy > 1.0
+    area = 4.0 + 70.0 * energy[used] / max(float(energy[used].max()), 1e-9) if used.any() else 8.0
+    ax.scatter(speed[used] * RPM_PER_RAD_S, torque[used], s=area, facecolors="none", edgecolors="#d62728",
+               linewidths=0.6, label=f"operating points ({int(used.sum())} steps; area by energy converted)")
+    ax.axhline(0.0, color="0.6", lw=0.5)
+    ax.axvline(0.0, color="0.6", lw=0.5)
+    ax.set_xlabel("speed [rpm]")
+    ax.set_ylabel("torque [N*m] (motoring where torque and speed share a sign)")
+    ax.set_title(f"{component.name}: efficiency map and the run's operating points", fontsize=10)
+    ax.legend(loc="upper left", bbox_to_anchor=(0.0, -0.12), fontsize="small", frameon=False, ncol=2)
+    fig.tight_layout()
+    return save_figure(fig, Path(directory) / f"{component.name}_map", formats)

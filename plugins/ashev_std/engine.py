@@ -150,6 +150,7 @@ class Engine(Component):
     description = "Internal combustion engine: fuel rate from an interpolated, scaled fuel map"
     Parameters = EngineParameters
     ports = (Port("shaft", "rotational", "crankshaft"),)
+    mover = True
 
     def prepare(self) -> None:
         self.map  # the fits: a curve or map they cannot fit fails here, as the topology is read
@@ -288,16 +289,16 @@ def ashev_component_types():
 
 
 @hookimpl
-def ashev_component_plots(component, series, directory):
-    """The fuel map as BSFC contours with the run's operating points (thesis Fig. 7.7)."""
+def ashev_component_plots(component, series, directory, formats):
+    """The fuel map as BSFC contours with the run's operating points, their area by the fuel
+    burnt there (thesis Fig. 7.7)."""
     if not isinstance(component, Engine):
         return []
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     from pathlib import Path
 
+    from ashev.plots import pyplot, save_figure
+
+    plt = pyplot()
     engine_map = component.map
     speeds = np.linspace(engine_map.min_speed, engine_map.max_speed, 120)
     full = component.max_torque(speeds)
@@ -305,20 +306,21 @@ def ashev_component_plots(component, series, directory):
     w, t = np.meshgrid(speeds, torques)
     bsfc = component.fuel_rate(t, w) / (t * w / 3.6e6)
     bsfc[t > component.max_torque(w)] = np.nan
-    fig, ax = plt.subplots(figsize=(7, 5))
+    fig, ax = plt.subplots(figsize=(8, 5))
     contours = ax.contour(w * 60 / (2 * np.pi), t, bsfc, levels=np.arange(220, 420, 15), cmap="viridis")
     ax.clabel(contours, fmt="%d", fontsize=7)
     ax.plot(speeds * 60 / (2 * np.pi), full, "k-", label="full load")
-    torque = np.asarray(series[component.dotted("shaft.torque")])
-    speed = np.asarray(series[component.dotted("shaft.speed")])
+    ax.plot([], [], color=plt.get_cmap("viridis")(0.5), label="BSFC contours [g/kWh]")
+    torque = np.asarray(series[component.dotted("shaft.torque")], dtype=float)
+    speed = np.asarray(series[component.dotted("shaft.speed")], dtype=float)
     on = torque > 0
-    ax.scatter(speed[on] * 60 / (2 * np.pi), torque[on], s=8, c="r", alpha=0.5, label="operating points")
+    fuel = np.nan_to_num(np.asarray(component.fuel_rate(torque[on], speed[on]), dtype=float))
+    area = 4.0 + 60.0 * fuel / max(float(fuel.max()), 1e-9) if fuel.size else 8.0
+    ax.scatter(speed[on] * 60 / (2 * np.pi), torque[on], s=area, c="r", alpha=0.45, edgecolors="none",
+               label=f"operating points ({int(on.sum())} fuelled steps; area by fuel rate)")
     ax.set_xlabel("speed [rpm]")
     ax.set_ylabel("torque [N*m]")
-    ax.set_title(f"{component.name}: BSFC [g/kWh] and operating points")
-    ax.legend(loc="lower right")
+    ax.set_title(f"{component.name}: BSFC [g/kWh] and the run's operating points", fontsize=10)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize="small", frameon=False)
     fig.tight_layout()
-    path = Path(directory) / f"{component.name}_map.png"
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return [path]
+    return save_figure(fig, Path(directory) / f"{component.name}_map", formats)

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import json
 import sys
 
 import click
 
 from ashev import hookimpl
+from ashev.cli import check_json, emit, json_option
 from ashev.errors import InputError
 
 
@@ -16,8 +16,7 @@ from ashev.errors import InputError
 @click.option("--tests", default=None, help="Comma-separated tests (default: hwfe,us06,hot_udds).")
 @click.option("--grid", default=201, show_default=True, type=click.IntRange(min=11, max=20001),
               help="State-of-charge points.")
-@click.option("--json", "json_out", is_flag=False, flag_value="-", default=None,
-              help="Write the records as JSON to PATH (no PATH, or '-': stdout).")
+@json_option
 @click.option("--plot", "plot_dir", default=None, type=click.Path(), help="Write the parity plot and error bars here.")
 @click.option("--fit", is_flag=True, help="Refit the global parameters on the training subset and print them (calibration.yaml holds the values used).")
 @click.option("--tune-rules", is_flag=True, help="Recompute the rule's equivalence factor and gain of each class on the rule cycle and print them.")
@@ -68,19 +67,7 @@ def validate_command(vehicles, tests, grid, json_out, plot_dir, fit, tune_rules)
         bar.close()
     result = {"records": records, "summary": summary(records),
               "calibration": validation.calibration.model_dump(), "training": validation.plan.training}
-    from ashev.outputs import json_safe
-
-    result = json_safe(result)  # JSON has no NaN
-    if json_out == "-":
-        click.echo(json.dumps(result, indent=2, allow_nan=False))
-    else:
-        click.echo(format_table(records, result["summary"]))
-        if json_out:
-            try:
-                with open(json_out, "w", encoding="utf-8") as handle:
-                    json.dump(result, handle, indent=2)
-            except OSError as exc:  # the table above is already out
-                raise InputError(f"cannot write the records: {exc.strerror}", file=json_out, field="--json") from None
+    emit(result, json_out, lambda: click.echo(format_table(records, result["summary"])))
     if plot_dir:
         from .validate_plots import write_validation_plots
 
@@ -94,20 +81,10 @@ def validate_command(vehicles, tests, grid, json_out, plot_dir, fit, tune_rules)
 
 
 def _check_outputs(json_out: str | None, plot_dir: str | None) -> None:
-    from pathlib import Path
+    from ashev.outputs import check_folder
 
-    if json_out is not None and json_out != "-":
-        path = Path(json_out)
-        if not json_out.strip() or path.is_dir():
-            raise InputError("needs a file to write the records to (or '-' for standard output)", file=json_out or None,
-                             field="--json")
-        if not path.resolve().parent.is_dir():
-            raise InputError(f"its folder {path.resolve().parent} does not exist", file=json_out, field="--json")
-    if plot_dir is not None:
-        if not plot_dir.strip():
-            raise InputError("needs a folder to write the plots into", field="--plot")
-        if Path(plot_dir).exists() and not Path(plot_dir).is_dir():
-            raise InputError("exists and is not a folder", file=plot_dir, field="--plot")
+    check_json(json_out)
+    check_folder(plot_dir, "--plot")
 
 
 @hookimpl
