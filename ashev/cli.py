@@ -314,6 +314,8 @@ def _memory_option(command):
 @click.option("--controls", "controls", default=None, type=click.Path(), help="Replay this control sequence (CSV).")
 @json_option
 @click.option("--csv", "csv_out", default=None, type=click.Path(), help="Write the time series as CSV.")
+@click.option("--html", "html_out", default=None, type=click.Path(),
+              help="Write one self-contained HTML page: tables, the drawing and every plot.")
 @click.option("--plot", "plot_dir", default=None, type=click.Path(), help="Write the run's plots into this directory.")
 @plot_format_option
 @click.option("--accessory-w", "accessory_w", default=None, type=float, help="Constant accessory load on the bus [W].")
@@ -321,8 +323,8 @@ def _memory_option(command):
 @click.option("--points", "points", multiple=True, metavar="CONTROL=N",
               help="Grid points of a control over the topology's, e.g. ice.shaft.torque=41.")
 @_memory_option
-def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_out, csv_out, plot_dir, plot_format,
-                accessory_w, variant, points) -> None:
+def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_out, csv_out, html_out, plot_dir,
+                plot_format, accessory_w, variant, points) -> None:
     """Optimal energy management of TOPOLOGY (or --genome) over a cycle by dynamic programming."""
     from .outputs import check_file, check_folder, kept_on_failure
     from .runner import run
@@ -330,6 +332,7 @@ def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_ou
     inputs = (topology, controls, cycle_name if cycle_name and Path(cycle_name).is_file() else None)
     check_file(json_out, "--json", inputs=inputs)
     check_file(csv_out, "--csv", inputs=(*inputs, json_out))
+    check_file(html_out, "--html", stdout=False, inputs=(*inputs, json_out, csv_out))
     check_folder(plot_dir, "--plot")
     _finite_option(accessory_w, "--accessory-w", minimum=0.0)
     result = run(
@@ -341,6 +344,12 @@ def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_ou
     if csv_out:
         with kept_on_failure(csv_out, "--csv", kept):
             result.write_csv(csv_out)
+    if html_out:
+        from .html import write_run_report
+
+        with kept_on_failure(html_out, "--html", kept):
+            write_run_report(result, html_out)
+        click.echo(f"wrote {html_out}", err=True)
     if plot_dir and not result.series:
         raise InputError(f"no plots: the run has no trajectory (status {result.status}); its summary is above",
                          field="--plot")
@@ -636,6 +645,33 @@ def results_command(db, plot_dir, plot_format, json_out) -> None:
                            f"[{scales}]  {row['name']}")
 
     emit(report, json_out, text)
+
+
+@cli.command("report")
+@click.argument("db", type=click.Path(exists=True, dir_okay=False))
+@click.option("-o", "--output", "output", required=True, type=click.Path(), help="The HTML file to write.")
+@click.option("--validation", "validation", multiple=True, type=click.Path(exists=True, dir_okay=False),
+              help="Add a validation (the JSON of ashev validate --json): its parity plot and records.")
+@json_option
+def report_command(db, output, validation, json_out) -> None:
+    """One self-contained HTML page of a screening store: every stage ranked in sortable tables,
+    the ranked charts, drawings of the best designs and the best one's run plots."""
+    from .html import write_store_report
+    from .outputs import check_file, kept_on_failure
+    from .yamlio import read_text
+
+    check_file(output, "-o", stdout=False, inputs=(db, *validation))
+    check_json(json_out, inputs=(db, output, *validation))
+    extra = []
+    for path in validation:
+        try:
+            extra.append((path, json.loads(read_text(path, "JSON file"))))
+        except json.JSONDecodeError as exc:
+            raise InputError(f"is not JSON ({exc.msg}, line {exc.lineno})", file=path, field="--validation") from None
+    with kept_on_failure(output, "-o", "the store is unchanged"):
+        write_store_report(db, output, extra=extra)
+    emit({"wrote": str(output), "db": str(db), "validation": list(validation)}, json_out,
+         lambda: click.echo(f"wrote {output}"))
 
 
 def _add_plugin_commands() -> None:

@@ -98,3 +98,14 @@ def ashev_commands() -> Sequence[Any]:
     Receives nothing. Returns a sequence of commands; results of all plugins are collected. A
     command whose name is already taken is an error naming both plugins.
     """
+
+
+@hookspec
+def ashev_report_sections(data: dict, directory: Path) -> Sequence[Any]:
+    """Sections a plugin adds to the HTML page of ``ashev report`` (``ashev.html.Section``).
+
+    Receives one result the user added to the report (``ashev report DB --validation
+    FILE``: the JSON of ``ashev validate --json``) and a scratch directory for images.
+    Returns sections for results the plugin recognises, else an empty sequence; results of
+    all plugins are collected.
+    """

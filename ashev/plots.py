@@ -148,6 +148,7 @@ def trajectory_plot(result, stem: Path, formats: Sequence[str] = ("png",)) -> li
         _outside_legend(ax)
 
     ax = panel["cost"]
+    cost_units = set()
     for component in model.topology.instances.values():
         for cost in component.costs():
             spent = np.nan_to_num(np.asarray(series[component.dotted(cost.rate)], float)) * result.table.dt_s
@@ -155,7 +156,8 @@ def trajectory_plot(result, stem: Path, formats: Sequence[str] = ("png",)) -> li
                 if state.change_cost_adds_to == cost.name:
                     spent = spent + np.asarray(series.get(f"{component.dotted(state.name)}.change_cost", 0.0))
             ax.plot(time_s, np.cumsum(spent), label=f"{component.dotted(cost.name)} [{cost.unit}]")
-    ax.set_ylabel("cumulative cost")
+            cost_units.add(cost.unit)
+    ax.set_ylabel(f"cumulative cost [{cost_units.pop() if len(cost_units) == 1 else 'see legend'}]")
     ax.set_xlabel("time [s]")
     _outside_legend(ax)
     fig.align_ylabels(axes)

@@ -17,10 +17,12 @@ from ashev.errors import InputError
 @click.option("--grid", default=201, show_default=True, type=click.IntRange(min=11, max=20001),
               help="State-of-charge points.")
 @json_option
+@click.option("--html", "html_out", default=None, type=click.Path(),
+              help="Write one self-contained HTML page of the records and plots.")
 @click.option("--plot", "plot_dir", default=None, type=click.Path(), help="Write the parity plot and error bars here.")
 @click.option("--fit", is_flag=True, help="Refit the global parameters on the training subset and print them (calibration.yaml holds the values used).")
 @click.option("--tune-rules", is_flag=True, help="Recompute the rule's equivalence factor and gain of each class on the rule cycle and print them.")
-def validate_command(vehicles, tests, grid, json_out, plot_dir, fit, tune_rules) -> None:
+def validate_command(vehicles, tests, grid, json_out, html_out, plot_dir, fit, tune_rules) -> None:
     """Compare the DP and a causal rule with measured fuel of production hybrids (EPA tests)."""
     from tqdm import tqdm
 
@@ -30,7 +32,7 @@ def validate_command(vehicles, tests, grid, json_out, plot_dir, fit, tune_rules)
     validation = load_validation()
     if fit or tune_rules:
         given = [option for option, value in (("--vehicles", vehicles), ("--tests", tests), ("--json", json_out),
-                                              ("--plot", plot_dir)) if value is not None]
+                                              ("--html", html_out), ("--plot", plot_dir)) if value is not None]
         if given:
             raise InputError(f"{'--fit' if fit else '--tune-rules'} works on the plan's own vehicles and cycles and "
                              f"writes no records; leave out {', '.join(given)}", field=given[0])
@@ -49,6 +51,9 @@ def validate_command(vehicles, tests, grid, json_out, plot_dir, fit, tune_rules)
                    "--vehicles")
     chosen = select(None if tests is None else tests.split(","), TESTS, "test", "--tests")
     _check_outputs(json_out, plot_dir)  # before the runs, not after them
+    from ashev.outputs import check_file
+
+    check_file(html_out, "--html", stdout=False, inputs=(json_out,))
     bar = tqdm(total=len(names) * len(chosen), desc="validate", unit="run", disable=None, file=sys.stderr)
 
     def done(label: str) -> None:
@@ -68,6 +73,18 @@ def validate_command(vehicles, tests, grid, json_out, plot_dir, fit, tune_rules)
     result = {"records": records, "summary": summary(records),
               "calibration": validation.calibration.model_dump(), "training": validation.plan.training}
     emit(result, json_out, lambda: click.echo(format_table(records, result["summary"])))
+    if html_out:
+        import tempfile
+        from pathlib import Path
+
+        from ashev.html import page
+        from ashev.outputs import kept_on_failure, write_text
+
+        with tempfile.TemporaryDirectory() as scratch, kept_on_failure(html_out, "--html", "the table is above"):
+            text = page("ashev validation", validation_sections(result, Path(scratch)),
+                        subtitle="ashev against the EPA's 2022 test car list")
+        write_text(html_out, text, "--html")
+        click.echo(f"wrote {html_out}", err=True)
     if plot_dir:
         from .validate_plots import write_validation_plots
 
@@ -90,3 +107,37 @@ def _check_outputs(json_out: str | None, plot_dir: str | None) -> None:
 @hookimpl
 def ashev_commands():
     return [validate_command]
+
+
+def is_validation(data) -> bool:
+    """Whether ``data`` is what ``ashev validate --json`` writes."""
+    return isinstance(data, dict) and isinstance(data.get("records"), list) and isinstance(data.get("summary"), dict)
+
+
+def validation_sections(data: dict, directory):
+    """The validation as page sections: the parity plot and the errors, and every record."""
+    from pathlib import Path
+
+    from ashev.html import Image, Section, Table, Text
+
+    from .validate_plots import write_validation_plots
+
+    records = data["records"]
+    parity, errors = write_validation_plots(records, Path(directory) / "validation")
+    columns = ["vehicle", "class", "test", "training", "measured_g", "dp_g", "error_pct", "rule_g", "rule_error_pct"]
+    rows = [[r.get(c) if c != "training" else ("training" if r.get("training") else "held out") for c in columns]
+            for r in records]
+    training = ", ".join(data.get("training") or ()) or "none"
+    return [Section("Validation against measured production hybrids", [
+        Text(f"Predicted fuel against the EPA's measured fuel per test; the global parameters were fitted on "
+             f"{training} only (the other vehicles are held out)."),
+        Image(parity, "Parity: predicted against measured fuel, DP (filled) and causal rule (open)"),
+        Image(errors, "Signed error of each vehicle and test (* training)"),
+        Table("Every vehicle and test", ["vehicle", "class", "test", "subset", "measured [g]", "DP [g]", "DP error [%]",
+                                         "rule [g]", "rule error [%]"], rows),
+    ])]
+
+
+@hookimpl
+def ashev_report_sections(data, directory):
+    return validation_sections(data, directory) if is_validation(data) else []

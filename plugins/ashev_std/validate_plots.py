@@ -40,10 +40,10 @@ def write_validation_plots(records: list[dict[str, Any]], directory: str | Path)
     ax.set_xlabel("measured fuel (EPA test, carbon balance) [g]")
     ax.set_ylabel("predicted fuel [g]")
     ax.set_title("ashev against measured production hybrids")
-    ax.legend(fontsize=7, loc="upper left")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), frameon=False)  # outside: hides no point
     fig.tight_layout()
     parity = directory / "parity.png"
-    fig.savefig(parity, dpi=130)
+    fig.savefig(parity, dpi=130, bbox_inches="tight")
     plt.close(fig)
 
     tests = sorted({r["test"] for r in records})
@@ -65,9 +65,9 @@ def write_validation_plots(records: list[dict[str, Any]], directory: str | Path)
                            fontsize=8)
         ax.set_ylabel("error [%]")
         ax.set_title(f"{test}: signed error against measured (* training)", fontsize=9)
-        ax.legend(fontsize=7, ncol=3)
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
     fig.tight_layout()
     bars = directory / "errors.png"
-    fig.savefig(bars, dpi=130)
+    fig.savefig(bars, dpi=130, bbox_inches="tight")
     plt.close(fig)
     return [parity, bars]
