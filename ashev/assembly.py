@@ -197,6 +197,11 @@ def assemble(topology: Topology) -> Model:
     Returns a :class:`~ashev.model.Model`; a topology with no valid driver set gets the
     status ``"no_solution"`` rather than an exception.
 
+    Parameters
+    ----------
+    topology
+        A resolved topology (:func:`ashev.load_topology`).
+
     Examples
     --------
     >>> from ashev import load_topology

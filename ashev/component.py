@@ -77,6 +77,17 @@ class Port:
     ``nominal_across`` names a parameter of the component that gives a default fixed across
     value for the node the port is on (a storage's nominal voltage for its bus); the topology can
     override it on the node.
+
+    Parameters
+    ----------
+    name
+        The port's local name (``"shaft"``, ``"terminal"``).
+    domain
+        ``"rotational"``, ``"translational"`` or ``"electrical"``.
+    description
+        What the port is, for listings and errors.
+    nominal_across
+        The parameter giving the node's default fixed across value, if any.
     """
 
     name: str
@@ -100,6 +111,19 @@ class Output:
     ``inputs`` are local variable names (``"shaft.torque"``); ``function`` takes numpy arrays
     and broadcasts. Outputs are how numeric maps (fuel rate, electrical power) enter the model
     without sympy having to know them.
+
+    Parameters
+    ----------
+    name
+        The output's local variable name (``"fuel_rate"``).
+    inputs
+        The local variables it is computed from.
+    function
+        ``function(*inputs)`` on numpy arrays.
+    unit
+        Its unit (``"g/s"``, ``"W"``).
+    description
+        What it is.
     """
 
     name: str
@@ -117,6 +141,13 @@ class ControlContext:
     the node of ``port`` (for example the torque the drive cycle pushes into a shaft), and
     ``node_across[port]`` that node's across variable when it is exogenous; both are arrays over
     steps, or absent when nothing exogenous is on that node.
+
+    Parameters
+    ----------
+    node_through
+        Port name -> the exogenous through variable on its node, per step.
+    node_across
+        Port name -> its node's exogenous across variable, per step.
     """
 
     node_through: Mapping[str, np.ndarray] = field(default_factory=dict)
@@ -136,6 +167,27 @@ class Control:
     physical value; by default ``lower + u * (upper - lower)``, or ``choices[u]``.
     ``follows_cycle`` marks a one-point control whose value map alone decides it from the drive
     cycle (a final drive's direction of power flow): a replayed control file may leave it out.
+
+    Parameters
+    ----------
+    variable
+        The local variable it sets (``"shaft.torque"``).
+    priority
+        Preference as a driver: lower first.
+    required
+        Always a driver when the component is present.
+    lower, upper
+        The physical range of the default value map.
+    points
+        Grid points of ``u`` (continuous controls).
+    choices
+        The values of a discrete control.
+    value_map
+        ``value_map(u, context)``: the physical value when the range depends on the step.
+    description
+        What the control is.
+    follows_cycle
+        A one-point control the drive cycle decides.
     """
 
     variable: str
@@ -171,7 +223,19 @@ class Control:
 
 @dataclass(frozen=True)
 class Limit:
-    """An operating limit: feasible where ``margin(*inputs) >= 0``."""
+    """An operating limit: feasible where ``margin(*inputs) >= 0``.
+
+    Parameters
+    ----------
+    name
+        The limit's name in diagnoses (``"torque"``).
+    inputs
+        The local variables ``margin`` takes.
+    margin
+        ``margin(*inputs)`` on numpy arrays: feasible where it is at least 0.
+    description
+        What binds (``"continuous torque envelope"``).
+    """
 
     name: str
     inputs: tuple[str, ...]
@@ -200,6 +264,33 @@ class State:
     engine start, a gear shift). ``change_cost_adds_to`` names the component's :class:`Cost`
     that the change really spends (an engine start burns fuel); ``None`` makes it a penalty
     that enters the score but no reported cost (a shift's drivability price).
+
+    Parameters
+    ----------
+    name, unit
+        The state's local name and unit.
+    lower, upper
+        Its bounds.
+    initial, target
+        The charge-sustaining problem's start and end (``None``: free).
+    inputs
+        The local variables ``transition`` takes after the state and the step.
+    transition
+        ``transition(state, dt_s, *inputs)``: the next state (NaN where infeasible).
+    description
+        What it is.
+    choices
+        The values of a discrete state.
+    variants
+        Alternative transitions by name.
+    energy_j_per_unit
+        The energy a unit change stores (prices a missed target).
+    tolerance
+        The half-width of its own terminal window.
+    change_cost
+        ``change_cost(from_value, to_value)`` of a discrete state.
+    change_cost_adds_to
+        The component's cost that a change spends, or ``None`` for a penalty.
     """
 
     name: str
@@ -235,6 +326,17 @@ class EnergyTerm:
     while braking), ``"output"`` is energy that leaves it (every loss, friction braking, the
     accessories, the work done on the body while driving); ``"info"`` terms (an engine's shaft
     work) are reported but are not part of the balance.
+
+    Parameters
+    ----------
+    name
+        The term's name in the audit (``"ice losses"``).
+    kwh
+        Its energy over the run [kWh].
+    role
+        ``"input"``, ``"output"`` or ``"info"``.
+    description
+        What it counts.
     """
 
     name: str
@@ -245,7 +347,15 @@ class EnergyTerm:
 
 def port_power(component: "Component", series: Mapping[str, np.ndarray]) -> np.ndarray:
     """Power a component delivers to its nodes at every step: the sum over its ports of through
-    times across [W]."""
+    times across [W].
+
+    Parameters
+    ----------
+    component
+        A component instance of the run's topology.
+    series
+        A run's time series (``RunResult.series``).
+    """
     total = 0.0
     for port in component.ports:
         t, a = component.port_variables(port.name)
@@ -259,6 +369,17 @@ class Cost:
 
     ``energy_j_per_unit`` (a fuel's lower heating value) and ``litres_per_unit`` (its inverse
     density) let results report equivalent energy and volume per distance.
+
+    Parameters
+    ----------
+    name, unit
+        The cost's local name and unit (``"fuel"``, ``"g"``).
+    rate
+        The output that is its rate per second.
+    description
+        What it is.
+    energy_j_per_unit, litres_per_unit
+        Its energy and volume per unit, where it has them.
     """
 
     name: str
@@ -311,7 +432,13 @@ def _first_str(value: Any) -> str:
 
 class InputModel(BaseModel):
     """Base of the models that read files: no unknown keys, every number finite, and a
-    boolean is not a number (pydantic would read ``true`` as 1)."""
+    boolean is not a number (pydantic would read ``true`` as 1).
+
+    Parameters
+    ----------
+    **data
+        The fields a subclass declares, by name.
+    """
 
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
 
@@ -330,7 +457,13 @@ class InputModel(BaseModel):
 
 
 class ComponentParameters(InputModel):
-    """Base of every component's parameter model; units live in field names."""
+    """Base of every component's parameter model; units live in field names.
+
+    Parameters
+    ----------
+    **data
+        The fields a component type declares (a catalogue entry's ``parameters:``).
+    """
 
     model_config = ConfigDict(frozen=True)
 
@@ -364,6 +497,15 @@ class Component:
     mover
         Whether the type turns energy into motion (an engine, a motor): a run's trajectory
         plot draws the torque and speed of its rotational ports.
+
+    Parameters
+    ----------
+    name
+        The instance's name in the topology (``"ice"``).
+    parameters
+        Its validated ``Parameters``.
+    scale
+        Its scale factor (1: the catalogue entry as it is).
     """
 
     type_name: ClassVar[str]

@@ -33,14 +33,22 @@ ROW_HEIGHT_IN = 0.95
 class Layout:
     """Where each item of a topology's drawing lies.
 
-    Attributes:
-        positions: item id -> (x, y) in drawing units (one unit per row and per column).
-        edges: (component id, node id, port name) for every port.
-        labels: item id -> the text drawn for it.
-        kinds: item id -> ``"component"`` or the node's domain.
-        crossings: edge crossings of the drawing (0 where the graph allows it).
-        planar: whether the graph can be drawn without crossings at all.
-        method: ``"layered"`` or ``"planar"``.
+    Attributes
+    ----------
+    positions
+        Item id -> (x, y) in drawing units (one unit per row and per column).
+    edges
+        (component id, node id, port name) for every port.
+    labels
+        Item id -> the text drawn for it.
+    kinds
+        Item id -> ``"component"`` or the node's domain.
+    crossings
+        Edge crossings of the drawing (0 where the graph allows it).
+    planar
+        Whether the graph can be drawn without crossings at all.
+    method
+        ``"layered"`` or ``"planar"``.
     """
 
     positions: dict[str, tuple[float, float]]
@@ -182,12 +190,15 @@ def _improve(order, edges) -> tuple[int, float]:
 def layout(topology, *, starts: int = 4) -> Layout:
     """The drawing's layout of ``topology`` (see the module's description).
 
-    Args:
-        topology: a loaded :class:`ashev.Topology`.
-        starts: seeded orders tried per starting item, the first as the topology lists them.
+    Parameters
+    ----------
+    topology
+        A loaded :class:`ashev.Topology`.
+    starts
+        Seeded orders tried per starting item, the first as the topology lists them.
     """
     graph, labels, kinds, edges = _graph(topology)
-    generator = random.Random(0)  # seeded: the same topology always gives the same drawing
+    shuffler = random.Random(0)  # seeded: the same topology always gives the same drawing
     best_order, best_score = None, None
     for root in _roots(graph):
         levels = _levels(graph, root)
@@ -198,7 +209,7 @@ def layout(topology, *, starts: int = 4) -> Layout:
             order = {x: list(items) for x, items in sorted(base.items())}
             if start:
                 for items in order.values():
-                    generator.shuffle(items)
+                    shuffler.shuffle(items)
             _sweep(order, graph)
             score = _improve(order, edges)
             if best_score is None or score < best_score:
@@ -230,10 +241,14 @@ def _planar_positions(graph, order) -> dict[str, tuple[float, float]]:
 def draw_topology(topology, output: str | Path, *, title: str | None = None) -> Layout:
     """Write the diagram of ``topology`` to ``output`` (.png or .svg); returns its layout.
 
-    Args:
-        topology: a loaded :class:`ashev.Topology`.
-        output: the image file; its suffix picks the format.
-        title: the heading (default: the topology's name).
+    Parameters
+    ----------
+    topology
+        A loaded :class:`ashev.Topology`.
+    output
+        The image file; its suffix picks the format.
+    title
+        The heading (default: the topology's name).
     """
     output = Path(output)
     if output.suffix.lower() not in (".png", ".svg"):

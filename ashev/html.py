@@ -29,11 +29,16 @@ MAX_SERIES_ROWS = 5000  # a run's time series is tabulated up to this many steps
 class Table:
     """A sortable table.
 
-    Attributes:
-        caption: what the table holds.
-        columns: the headings.
-        rows: one list of cells per row; numbers sort as numbers.
-        collapsed: shown folded (a long time series).
+    Attributes
+    ----------
+    caption
+        What the table holds.
+    columns
+        The headings.
+    rows
+        One list of cells per row; numbers sort as numbers.
+    collapsed
+        Shown folded (a long time series).
     """
 
     caption: str
@@ -46,9 +51,12 @@ class Table:
 class Image:
     """A PNG or SVG file, embedded as a data URI.
 
-    Attributes:
-        path: the image file.
-        caption: what it shows.
+    Attributes
+    ----------
+    path
+        The image file.
+    caption
+        What it shows.
     """
 
     path: Path
@@ -176,10 +184,14 @@ def _image(block: Image) -> str:
 def page(title: str, sections: Iterable[Section], subtitle: str = "") -> str:
     """The whole page as one string.
 
-    Args:
-        title: the page's heading.
-        sections: its parts, in order.
-        subtitle: a line under the heading (what made the page).
+    Parameters
+    ----------
+    title
+        The page's heading.
+    sections
+        Its parts, in order.
+    subtitle
+        A line under the heading (what made the page).
     """
     parts = []
     for section in sections:
@@ -254,9 +266,12 @@ def run_sections(result, directory: Path) -> list[Section]:
 def write_run_report(result, path: str | Path) -> Path:
     """Write the HTML page of a run to ``path``.
 
-    Args:
-        result: a :class:`ashev.runner.RunResult`.
-        path: the ``.html`` file to write.
+    Parameters
+    ----------
+    result
+        A :class:`ashev.runner.RunResult`.
+    path
+        The ``.html`` file to write.
     """
     with tempfile.TemporaryDirectory() as scratch:
         text = page(f"{result.topology} on {result.cycle}", run_sections(result, Path(scratch)),
@@ -338,11 +353,15 @@ def store_sections(db: str | Path, directory: Path, *, drawings: int = 3,
 def write_store_report(db: str | Path, path: str | Path, *, extra: Sequence[tuple[str, Any]] = ()) -> Path:
     """Write the HTML page of a screening store to ``path``.
 
-    Args:
-        db: the SQLite store of ``ashev screen``.
-        path: the ``.html`` file to write.
-        extra: ``(file, data)`` of further results for the plugins' sections (the JSON of
-            ``ashev validate --json``).
+    Parameters
+    ----------
+    db
+        The SQLite store of ``ashev screen``.
+    path
+        The ``.html`` file to write.
+    extra
+        ``(file, data)`` of further results for the plugins' sections (the JSON of
+        ``ashev validate --json``).
     """
     with tempfile.TemporaryDirectory() as scratch:
         text = page(f"Screening results: {Path(db).name}", store_sections(db, Path(scratch), extra=extra),

@@ -46,10 +46,14 @@ def save_figure(figure, stem: str | Path, formats: Sequence[str] = ("png",)) -> 
     """Write ``figure`` as ``stem.png`` and/or ``stem.svg`` (legends outside the axes included)
     and close it; returns the files written.
 
-    Args:
-        figure: a matplotlib figure.
-        stem: the path without its suffix.
-        formats: ``"png"``, ``"svg"`` or both.
+    Parameters
+    ----------
+    figure
+        A matplotlib figure.
+    stem
+        The path without its suffix.
+    formats
+        ``"png"``, ``"svg"`` or both.
     """
     plt = pyplot()
     paths = []
@@ -110,9 +114,9 @@ def trajectory_plot(result, stem: Path, formats: Sequence[str] = ("png",)) -> li
     ax = panel["speed"]
     ax.plot(time_s, series["speed_m_per_s"] * 3.6, color="0.3", label="vehicle speed (cycle)")
     ax.set_ylabel("speed [km/h]")
-    fuel = ", ".join(f"{name} {value:.4g}" for name, value in (result.costs or {}).items())
+    totals = ", ".join(f"{name} {value:.4g}" for name, value in (result.costs or {}).items())
     ax.set_title(f"{result.topology} on {result.cycle}: {result.status}, score {result.score:.1f}"
-                 + (f" ({fuel})" if fuel else ""), fontsize=10)
+                 + (f" ({totals})" if totals else ""), fontsize=10)
     _outside_legend(ax)
 
     if movers:
@@ -196,11 +200,16 @@ def discrete_plot(result, stem: Path, formats: Sequence[str] = ("png",)) -> list
 def write_plots(result, directory: str | Path, plugin_manager=None, formats: Sequence[str] = ("png",)) -> list[Path]:
     """Write the run's plots into ``directory``; returns the files written.
 
-    Args:
-        result: a :class:`ashev.runner.RunResult` with a trajectory.
-        directory: the folder to write into (created if missing).
-        plugin_manager: the plugins asked for component plots (default: the installed ones).
-        formats: ``"png"``, ``"svg"`` or both.
+    Parameters
+    ----------
+    result
+        A :class:`ashev.runner.RunResult` with a trajectory.
+    directory
+        The folder to write into (created if missing).
+    plugin_manager
+        The plugins asked for component plots (default: the installed ones).
+    formats
+        ``"png"``, ``"svg"`` or both.
     """
     formats = check_formats(formats)
     directory = Path(directory)
@@ -261,13 +270,20 @@ def ranked_plot(rows: Sequence[dict], stem: Path, title: str, formats: Sequence[
     ones on a scale of their own (a failed design's score of thousands would flatten them), the
     failed ones apart, counted by status.
 
-    Args:
-        rows: the stage's rows (``genome``, ``status``, ``score``, ``name``), any order.
-        stem: the path without its suffix.
-        title: the heading.
-        formats: ``"png"``, ``"svg"`` or both.
-        feasible: the statuses whose score is a fuel figure.
-        most: how many of the best feasible designs are drawn (and named); the rest are counted.
+    Parameters
+    ----------
+    rows
+        The stage's rows (``genome``, ``status``, ``score``, ``name``), any order.
+    stem
+        The path without its suffix.
+    title
+        The heading.
+    formats
+        ``"png"``, ``"svg"`` or both.
+    feasible
+        The statuses whose score is a fuel figure.
+    most
+        How many of the best feasible designs are drawn (and named); the rest are counted.
     """
     plt = pyplot()
     feasible = set(feasible)

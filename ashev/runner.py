@@ -396,9 +396,39 @@ def run(
 ) -> RunResult:
     """Optimal energy management of a topology over a cycle (or a replayed control sequence).
 
-    ``skip_unknown`` ignores the ``grid`` and ``controls:`` settings of states and controls this
-    model lacks (a screening stage sets them for every topology of a space). ``points``
-    (``{"ice.shaft.torque": 41}``, ``--points``) sets control grids over the topology's own.
+    Parameters
+    ----------
+    topology
+        A topology file, the name of a shipped one (``"prius_2022"``), or a loaded
+        :class:`ashev.Topology`.
+    cycle
+        A cycle name (``"hwfet"``), a cycle file or a loaded cycle; default: the topology's
+        ``cycle:``, else HWFET.
+    grid
+        Grid points per continuous state, e.g. ``{"bat.soc": 2001}`` (``--grid``).
+    controls
+        Replay these controls instead of optimising: a CSV file or a mapping of control name
+        to one value per step (``--controls``).
+    accessory_w
+        A constant accessory load on the bus [W].
+    variant
+        An alternative state transition by name (``"nominal"``: the thesis's fixed voltage).
+    progress
+        Show a progress bar for the dynamic programme.
+    fail_value
+        The score of a run that fails (graded within the failure).
+    skip_unknown
+        Ignore the ``grid`` and ``controls:`` settings of states and controls this model lacks
+        (a screening stage sets them for every topology of a space).
+    points
+        Control grid points over the topology's own, e.g. ``{"ice.shaft.torque": 41}``
+        (``--points``).
+
+    Returns
+    -------
+    RunResult
+        Status, score, costs, states, the time series and the energy audit;
+        :meth:`RunResult.to_dataframe` gives the series as a table with units.
 
     Examples
     --------

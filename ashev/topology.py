@@ -133,7 +133,25 @@ class Node:
 
 @dataclass
 class Topology:
-    """A resolved topology: component objects bound to their catalogue entries, and nodes."""
+    """A resolved topology: component objects bound to their catalogue entries, and nodes.
+
+    Parameters
+    ----------
+    name
+        The topology's name.
+    instances
+        Instance name -> its component object.
+    nodes
+        Domain -> its nodes (each the ports joined there, and any fixed across value).
+    source
+        The file it was read from, for messages.
+    description
+        What it models.
+    spec
+        The validated file contents.
+    catalogue_names
+        Instance name -> the catalogue entry it was built from.
+    """
 
     name: str
     instances: dict[str, Component]
@@ -178,6 +196,15 @@ def load_topology(
 
     A bare name (``powersplit``) is looked up in the plugins' topology directories.
 
+    Parameters
+    ----------
+    path
+        The YAML file, or the name of a shipped topology.
+    registry
+        The component types to resolve against (default: the installed plugins').
+    catalogue
+        The catalogue entries to resolve against (default: the plugins' catalogues).
+
     Examples
     --------
     >>> topo = load_topology("powersplit")
@@ -208,7 +235,17 @@ def topology_from_dict(
     registry: Registry | None = None,
     catalogue: Catalogue | None = None,
 ) -> Topology:
-    """Resolve a topology given as a mapping (what a YAML file holds)."""
+    """Resolve a topology given as a mapping (what a YAML file holds).
+
+    Parameters
+    ----------
+    data
+        The mapping: ``instances`` and ``nodes``, or a ``genome`` (and ``space``).
+    source
+        Where it came from, for messages.
+    registry, catalogue
+        As for :func:`load_topology`.
+    """
     registry = registry or default_registry()
     catalogue = catalogue or load_catalogue(registry)
     file = str(source) if source is not None else None

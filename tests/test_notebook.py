@@ -33,3 +33,5 @@ def test_the_notebook_walkthrough_runs_and_compares_two_designs():
     assert list(comparison["design"]) == ["as built", "engine x 0.8"]
     assert comparison["fuel [g]"].iloc[1] != comparison["fuel [g]"].iloc[0]
     assert namespace["fuelled"].any() and len(namespace["engine"].columns) == 5
+    assert namespace["page"].read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
+    assert {p.suffix for p in namespace["paths"]} == {".png", ".svg"}
