@@ -89,7 +89,20 @@ def _unbound(name: str):
 
 
 class Model:
-    """A topology's system equations, solved for its drivers.
+    """A topology's system equations, solved for its drivers (made by :func:`ashev.assemble`).
+
+    Parameters
+    ----------
+    topology
+        The topology the equations are of.
+    graphs
+        Domain -> its linear graph.
+    solutions
+        Mode combination -> its solved system.
+    mode_controls
+        The controls that select each moded component's mode.
+    parameters
+        Runtime parameter values, by dotted name.
 
     Attributes
     ----------
