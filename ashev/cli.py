@@ -725,7 +725,15 @@ def _json_hint(exc: click.ClickException, argv: list[str] | None) -> str:
     return ""
 
 
+DP_COMMANDS = ("run", "size", "search", "validate")  # commands that solve dynamic programmes
+
+
 def _main(argv: list[str] | None) -> int:
+    args = sys.argv[1:] if argv is None else argv
+    if args and args[0] in DP_COMMANDS and "--help" not in args:
+        from . import dp_kernel
+
+        dp_kernel.compile_ahead()  # a first run's kernels compile while the topology and its table are built
     try:
         _add_plugin_commands()
         cli.main(args=argv, prog_name="ashev", standalone_mode=False)

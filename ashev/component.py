@@ -497,6 +497,11 @@ class Component:
     mover
         Whether the type turns energy into motion (an engine, a motor): a run's trajectory
         plot draws the torque and speed of its rotational ports.
+    kernel_modules
+        Modules holding the type's numba-compiled functions, each with a ``compile_kernels()``
+        that calls them once on tiny inputs of the types a run passes. A first run compiles
+        them in a helper process while it builds the lookup table
+        (``ashev.dp_kernel.compile_ahead``), so they may import nothing beyond numpy and numba.
 
     Parameters
     ----------
@@ -517,6 +522,7 @@ class Component:
     description: ClassVar[str] = ""
     scalable: ClassVar[bool] = True  # False: a scale factor would change nothing, so one is refused
     mover: ClassVar[bool] = False
+    kernel_modules: ClassVar[tuple[str, ...]] = ()
 
     def __init__(self, name: str, parameters: ComponentParameters, scale: float = 1.0):
         self.name = name

@@ -261,10 +261,18 @@ class Problem:
         lbx, lbJ, ubx, ubJ = bounds0
         candidates = range(self.discrete_values.size) if self.disc is None else self.disc.initial_candidates
         best = (BIG, 0)
+        # The cost-to-go at x in slice g: evaluate_points with one free control that lands on x
+        # in g gives exactly interpolate's value, and spares a first run compiling interpolate
+        # on its own (0.3 s).
+        point = np.full((1, 1), x)
+        point.flags.writeable = False  # as the forward pass's points: one compiled signature
+        free, change = np.zeros(1), np.zeros((self.discrete_values.size, self.discrete_values.size))
+        value, arg = np.empty(1), np.empty(1, dtype=np.int64)
         for g in candidates:
-            value = dp_kernel.interpolate(J0, g, x, self.x0, self.h, 1.0 / self.h, J0.shape[1], lbx, lbJ, ubx, ubJ)
-            if value < best[0]:
-                best = (value, g)
+            lands = np.full((self.discrete_values.size, 1), g, dtype=np.int64)
+            dp_kernel.evaluate_points(J0, lbx, lbJ, ubx, ubJ, self.x0, self.h, g, point, free, lands, change, value, arg)
+            if value[0] < best[0]:
+                best = (float(value[0]), g)
         return x, best[1], best[0]
 
     def forward(self, J, bounds) -> DPSolution:

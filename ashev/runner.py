@@ -459,6 +459,10 @@ def run(
     t = time.perf_counter()
     grids = with_points(model, topology_grid_settings(model, skip_unknown=skip_unknown), points)
     _check_dp_memory(model, cyc.steps, grids, options, topology.source)  # before the table: no work lost
+    from . import dp_kernel
+
+    if controls is None:
+        dp_kernel.compile_ahead(topology.instances.values())  # a first run compiles beside the table
     table = build_table(model, cyc, grids)
     timings["table"] = time.perf_counter() - t
 
@@ -478,6 +482,7 @@ def run(
             )
         t = time.perf_counter()
         options.terminal_weight = {**state_penalty_weights(model), **options.terminal_weight}
+        dp_kernel.wait()  # a first run's kernels, compiled beside the table
         solution = dynamic_programme.solve(table, options)
         timings["dp"] = time.perf_counter() - t
         result = score_solution(model, table, cyc, solution, options, fail_value)

@@ -176,6 +176,7 @@ def _init_worker() -> None:
     way. Without it, two screens side by side took 14 s per evaluation instead of 0.2 s (four
     processes' numba threads on two cores)."""
     os.environ.setdefault("OMP_NUM_THREADS", "1")
+    os.environ["ASHEV_COMPILE_AHEAD"] = "0"  # no helper process per worker: the pool has the cores
     if "numba" not in sys.modules:
         os.environ["NUMBA_NUM_THREADS"] = "1"
         return

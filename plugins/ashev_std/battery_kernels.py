@@ -1,0 +1,105 @@
+"""The battery's compiled functions, apart from its model: this module imports numpy and numba
+only, so that a helper process can compile them into numba's cache while a first run builds
+its lookup table (``Battery.kernel_modules``, ``ashev.dp_kernel.compile_ahead``)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True)
+def _soc_table(soc, voc, rd, rc, p_dis, p_chg, power, dt_s, eta_inv, eta_c, capacity_ah, fixed_voltage, out):
+    """``soc_change`` for every (power, state of charge) pair; the same arithmetic, compiled.
+
+    ``voc``, ``rd``, ``rc``, ``p_dis`` and ``p_chg`` are the pack's values at each ``soc``
+    (see ``Battery._properties``); ``fixed_voltage`` <= 0 selects the equivalent circuit.
+    This is the dynamic programme's largest table: the inner loops have no branch and no
+    division, so that they vectorise.
+    """
+    m, n = out.shape  # controls by row, as the dynamic programme walks them
+    per_ah = dt_s / (3600.0 * capacity_ah)
+    voc2 = voc * voc
+    four_rd, four_rc = 4.0 * rd, 4.0 * rc
+    half_gd, half_gc = 0.5 / rd, 0.5 / rc
+    for k in range(m):  # serial: parallel=True cost 2.6 s of compilation on a first run
+        p = power[k]
+        q = p / eta_inv if p > 0 else p * eta_inv
+        row = out[k]
+        if fixed_voltage > 0:
+            current = q / fixed_voltage
+            change = (eta_c if current < 0 else 1.0) * current * per_ah
+            for i in range(n):
+                row[i] = soc[i] - change if (p <= p_dis[i]) & (-p <= p_chg[i]) else np.nan
+        elif q < 0:
+            factor = eta_c * per_ah
+            for i in range(n):
+                disc = voc2[i] - four_rc[i] * q
+                ok = (-p <= p_chg[i]) & (disc >= 0.0)
+                current = (voc[i] - math.sqrt(max(disc, 0.0))) * half_gc[i]
+                row[i] = soc[i] - factor * current if ok else np.nan
+        else:
+            for i in range(n):
+                disc = voc2[i] - four_rd[i] * q
+                ok = (p <= p_dis[i]) & (disc >= 0.0)
+                current = (voc[i] - math.sqrt(max(disc, 0.0))) * half_gd[i]
+                row[i] = soc[i] - per_ah * current if ok else np.nan
+
+
+@njit(cache=True)
+def _pack_properties(soc, table_soc, ocv, r_dis, r_chg, v_min, v_max, eta_inv, out):
+    """OCV, resistances and bus-side power limits (with 1e-9 W slack) at each ``soc``:
+    rows of ``out`` are voc, r_dis, r_chg, p_dis, p_chg."""
+    last = table_soc.shape[0] - 1
+    for i in range(soc.shape[0]):
+        # Linear interpolation in the three tables at once (one search; ends held, as np.interp).
+        x = min(max(soc[i], table_soc[0]), table_soc[last])
+        j = 0  # the table's cell holding x (a scan: the tables are short, and it compiles faster)
+        while j < last - 1 and table_soc[j + 1] <= x:
+            j += 1
+        w = (x - table_soc[j]) / (table_soc[j + 1] - table_soc[j])
+        voc = ocv[j] + w * (ocv[j + 1] - ocv[j])
+        rd = r_dis[j] + w * (r_dis[j + 1] - r_dis[j])
+        rc = r_chg[j] + w * (r_chg[j + 1] - r_chg[j])
+        limit = v_min * max(voc - v_min, 0.0) / rd
+        matched = voc * voc / (4.0 * rd)
+        out[0, i] = voc
+        out[1, i] = rd
+        out[2, i] = rc
+        out[3, i] = min(limit, matched) * eta_inv + 1e-9
+        out[4, i] = v_max * max(v_max - voc, 0.0) / rc / eta_inv + 1e-9
+
+
+@njit(cache=True)
+def _soc_pairs(soc, power, props, dt_s, eta_inv, eta_c, capacity_ah, fixed_voltage, out):
+    """``soc_change`` for pairs ``(soc[i], power[i])``, ``props`` from ``_pack_properties``."""
+    per_ah = dt_s / (3600.0 * capacity_ah)
+    for i in range(soc.shape[0]):
+        p = power[i]
+        voc, rd, rc, p_dis, p_chg = props[0, i], props[1, i], props[2, i], props[3, i], props[4, i]
+        if not (p <= p_dis and -p <= p_chg):
+            out[i] = np.nan
+            continue
+        q = p / eta_inv if p > 0 else p * eta_inv
+        if fixed_voltage > 0:
+            current = q / fixed_voltage
+        else:
+            r = rc if q < 0 else rd
+            disc = voc * voc - 4.0 * r * q
+            if disc < 0:
+                out[i] = np.nan
+                continue
+            current = (voc - math.sqrt(disc)) / (2.0 * r)
+        out[i] = soc[i] - (eta_c if current < 0 else 1.0) * current * per_ah
+
+
+def compile_kernels() -> None:
+    """The three compiled functions, once each on two points (the types of a run's calls)."""
+    soc, power = np.array([0.5, 0.6]), np.array([1.0, -1.0])
+    props = np.empty((5, 2))
+    _pack_properties(soc, soc.copy(), np.ones(2), np.ones(2), np.ones(2), 0.5, 2.0, 0.9, props)
+    _soc_table(soc, props[0], props[1], props[2], props[3], props[4], power, 1.0, 0.9, 0.9, 1.0, -1.0,
+               np.empty((2, 2)))
+    _soc_pairs(soc, power, props, 1.0, 0.9, 0.9, 1.0, -1.0, np.empty(2))
