@@ -52,6 +52,7 @@ def emit(data: Any, json_out: str | None, text: Callable[[], None] | None = None
     text()
     if json_out:
         write_text(json_out, json.dumps(json_safe(data), indent=2, allow_nan=False) + "\n", "--json")
+        click.echo(f"wrote {json_out}", err=True)
 
 
 @click.group(context_settings={"show_default": True})
@@ -79,9 +80,10 @@ def plugins_command(json_out: str | None) -> None:
 
     def text() -> None:
         width = max((len(r["type"]) for r in rows), default=4)
+        source = max((len(r["distribution"]) for r in rows), default=12)
         for row in rows:
             ports = ", ".join(f"{p['name']} ({p['domain']})" for p in row["ports"])
-            click.echo(f"{row['type']:<{width}}  {row['distribution']:<12}  ports: {ports}")
+            click.echo(f"{row['type']:<{width}}  {row['distribution']:<{source}}  ports: {ports}")
 
     emit({"component_types": rows}, json_out, text)
 
@@ -288,8 +290,15 @@ def _topology_argument(topology, genome, space_ref):
 
 def plot_format_option(command):
     """``--plot-format``: PNG, SVG or both for the files of ``--plot``."""
-    return click.option("--plot-format", "plot_format", type=click.Choice(["png", "svg", "png,svg"]), default="png",
-                        help="Format of the --plot files.")(command)
+    return click.option("--plot-format", "plot_format", type=click.Choice(["png", "svg", "png,svg", "svg,png"]),
+                        default=None, help="Format of the --plot files (default png).")(command)
+
+
+def _plot_formats(plot_format: str | None, plot_dir) -> tuple[str, ...]:
+    """The formats of ``--plot-format``, which goes with ``--plot``."""
+    if plot_format is not None and plot_dir is None:
+        raise InputError("goes with --plot DIR (the plots it formats)", field="--plot-format")
+    return tuple((plot_format or "png").split(","))
 
 
 def _memory_option(command):
@@ -334,6 +343,7 @@ def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_ou
     check_file(csv_out, "--csv", inputs=(*inputs, json_out))
     check_file(html_out, "--html", stdout=False, inputs=(*inputs, json_out, csv_out))
     check_folder(plot_dir, "--plot")
+    formats = _plot_formats(plot_format, plot_dir)
     _finite_option(accessory_w, "--accessory-w", minimum=0.0)
     result = run(
         _topology_argument(topology, genome, space_ref), cycle_name, grid=_grid_option(grid), controls=controls, accessory_w=accessory_w,
@@ -348,7 +358,7 @@ def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_ou
         from .html import write_run_report
 
         with kept_on_failure(html_out, "--html", kept):
-            write_run_report(result, html_out)
+            write_run_report(result, html_out, option="--html", kept=kept)
         click.echo(f"wrote {html_out}", err=True)
     if plot_dir and not result.series:
         raise InputError(f"no plots: the run has no trajectory (status {result.status}); its summary is above",
@@ -357,7 +367,7 @@ def run_command(topology, genome, space_ref, cycle_name, grid, controls, json_ou
         from .plots import write_plots
 
         with kept_on_failure(plot_dir, "--plot", kept):
-            for path in write_plots(result, plot_dir, formats=plot_format.split(",")):
+            for path in write_plots(result, plot_dir, formats=formats):
                 click.echo(f"wrote {path}", err=True)
 
 
@@ -630,21 +640,34 @@ def screen_command(plan, db, workers, scheduler, json_out) -> None:
 def results_command(db, plot_dir, plot_format, json_out) -> None:
     """Tables of a screening store like thesis Tables 7.2/7.3, the ranked-fuel plots (Fig. 7.3)
     and the best topology's DP plots."""
-    from .report import results_report
+    from .report import results_plots, results_report
 
     check_json(json_out, inputs=(db,))
-    report = results_report(db, plot_dir, formats=plot_format.split(","))
+    formats = _plot_formats(plot_format, plot_dir)
+    report = results_report(db)
+    if plot_dir:
+        from .outputs import check_folder
+
+        check_folder(plot_dir, "--plot")
 
     def text() -> None:
         for stage in report["stages"]:
             click.echo(f"stage {stage['stage']} ({stage['plan']}): {stage['passed']} of {len(stage['rows'])} kept "
                        "for the next stage")
+            click.echo(f"  {'#':>3} {'genome':<{len(stage['rows'][0]['genome'])}} {'status':<15} {'score [g]':>9}  "
+                       f"{'kept':<4}  {'class':<24} [scales]  name")
             for i, row in enumerate(stage["rows"][:25], 1):
                 scales = ", ".join(f"{k}={v:.2f}" for k, v in sorted(row["scales"].items())) or "baseline"
-                click.echo(f"  {i:>3} {row['genome']} {row['status']:<15} {row['score']:>9.2f}  {row['class']:<24} "
-                           f"[{scales}]  {row['name']}")
+                click.echo(f"  {i:>3} {row['genome']} {row['status']:<15} {row['score']:>9.2f}  "
+                           f"{'yes' if row['passed'] else '':<4}  {row['class']:<24} [{scales}]  {row['name']}")
 
-    emit(report, json_out, text)
+    if json_out != "-":
+        text()  # the tables first: a plot that cannot be written loses nothing
+    try:
+        if plot_dir:
+            results_plots(report, plot_dir, formats)
+    finally:
+        emit(report, json_out, None if json_out == "-" else (lambda: None))
 
 
 @cli.command("report")
@@ -666,10 +689,12 @@ def report_command(db, output, validation, json_out) -> None:
     for path in validation:
         try:
             extra.append((path, json.loads(read_text(path, "JSON file"))))
+        except InputError as exc:
+            raise InputError(exc.message, file=path, field="--validation") from None
         except json.JSONDecodeError as exc:
             raise InputError(f"is not JSON ({exc.msg}, line {exc.lineno})", file=path, field="--validation") from None
     with kept_on_failure(output, "-o", "the store is unchanged"):
-        write_store_report(db, output, extra=extra)
+        write_store_report(db, output, extra=extra, option="-o")
     emit({"wrote": str(output), "db": str(db), "validation": list(validation)}, json_out,
          lambda: click.echo(f"wrote {output}"))
 
@@ -714,11 +739,13 @@ def main(argv: list[str] | None = None) -> int:
             os.environ[MEMORY_ENV] = limit
 
 
-def _json_hint(exc: click.ClickException, argv: list[str] | None) -> str:
+def _json_hint(exc: Exception, argv: list[str] | None) -> str:
     """``--json`` takes the word after it as its file: ``ashev equations --json prius`` misses
     its argument. Say so, since click's message alone points nowhere near the cause."""
     args = list(sys.argv[1:] if argv is None else argv)
-    if isinstance(exc, click.MissingParameter) and "--json" in args[:-1]:
+    missing = isinstance(exc, click.MissingParameter) or (isinstance(exc, InputError) and exc.field in
+                                                           ("TOPOLOGY", "--space", "SPACE"))
+    if missing and "--json" in args[:-1]:
         taken = args[args.index("--json") + 1]
         if not taken.startswith("-"):
             return f" (--json took {taken!r} as the file to write: give the arguments first, or --json PATH)"
@@ -744,7 +771,7 @@ def _main(argv: list[str] | None) -> int:
         click.echo(f"error: {exc.format_message()}{_json_hint(exc, argv)}", err=True)
         return exc.exit_code
     except InputError as exc:
-        click.echo(f"error: {exc}", err=True)
+        click.echo(f"error: {exc}{_json_hint(exc, argv)}", err=True)
         return 2
     except AshevError as exc:
         click.echo(f"error: {exc}", err=True)

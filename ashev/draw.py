@@ -78,7 +78,8 @@ def _graph(topology) -> tuple[nx.Graph, dict[str, str], dict[str, str], list]:
     labels, kinds = {}, {}
     for name, component in topology.instances.items():
         graph.add_node(name)
-        labels[name] = f"{name}\n{component.type_name.replace('_', ' ')}"
+        kind = component.type_name.replace("_", " ")
+        labels[name] = name if kind == name else f"{name}\n{kind}"
         kinds[name] = COMPONENT
     edges = []
     for domain, nodes in topology.nodes.items():
@@ -265,11 +266,9 @@ def draw_topology(topology, output: str | Path, *, title: str | None = None) -> 
 def render(result: Layout, title: str):
     """The matplotlib figure of a layout: boxes sized to their labels, nodes as dots, port names
     on the lines near their component."""
-    import matplotlib
+    from .plots import pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
     widest = max((max(len(line) for line in text.split("\n")) for text in result.labels.values()), default=8)
     column_in = max(1.2, (widest + 3) * CHAR_WIDTH_IN)
     xs = [x for x, _ in result.positions.values()]

@@ -149,6 +149,7 @@ def _cell(value: Any) -> str:
         return "<td></td>"
     if _is_number(value):
         number = float(value)
+        number = number + 0.0  # -0.0 reads as 0
         text = "" if not math.isfinite(number) else (f"{value:d}" if isinstance(value, int) else f"{number:.6g}")
         sort_value = repr(number) if math.isfinite(number) else "NaN"
         return f'<td class="num" data-value="{sort_value}">{text}</td>'
@@ -221,14 +222,23 @@ def _version() -> str:
 
 
 # -- a run ------------------------------------------------------------------------------------
+UNIT_SUFFIXES = (("_l_per_100km", "l/100 km"), ("_kwh", "kWh"), ("_g", "g"), ("_s", "s"))
+
+
+def _with_unit(name: str) -> str:
+    """``fuel_g`` as ``fuel [g]``: a total's unit, from its name's suffix."""
+    for suffix, unit in UNIT_SUFFIXES:
+        if name.endswith(suffix):
+            return f"{name[: -len(suffix)].replace('_', ' ')} [{unit}]"
+    return name
 def run_sections(result, directory: Path) -> list[Section]:
     """The sections of a run's page; images are written into ``directory`` first."""
     from .draw import draw_topology
     from .plots import write_plots
 
     summary = [["topology", result.topology], ["cycle", result.cycle], ["distance [km]", result.distance_km],
-               ["status", result.status], ["score", result.score]]
-    summary += [[name, value] for name, value in (result.costs or {}).items()]
+               ["status", result.status], ["score [g] (fuel, plus any state penalty)", result.score]]
+    summary += [[_with_unit(name), value] for name, value in (result.costs or {}).items()]
     summary += [[f"{name} {which}", value] for name, values in result.states.items() for which, value in values.items()]
     summary += [[f"{name} [count]", value] for name, value in (result.counts or {}).items()]
     sections = [Section("Summary", [Table("The run's figures", ["quantity", "value"], summary)])]
@@ -263,7 +273,8 @@ def run_sections(result, directory: Path) -> list[Section]:
     return sections
 
 
-def write_run_report(result, path: str | Path) -> Path:
+def write_run_report(result, path: str | Path, *, option: str | None = None,
+                     kept: str = "the run is unchanged") -> Path:
     """Write the HTML page of a run to ``path``.
 
     Parameters
@@ -272,13 +283,17 @@ def write_run_report(result, path: str | Path) -> Path:
         A :class:`ashev.runner.RunResult`.
     path
         The ``.html`` file to write.
+    option
+        The command-line option that named ``path``, for a message (``--html``).
+    kept
+        Where the result is kept if the page cannot be written, for the message.
     """
     with tempfile.TemporaryDirectory() as scratch:
         text = page(f"{result.topology} on {result.cycle}", run_sections(result, Path(scratch)),
                     subtitle=f"ashev {_version()}: optimal energy management by dynamic programming")
     from .outputs import write_text
 
-    write_text(path, text, "--html")
+    write_text(path, text, option, kept=kept)
     return Path(path)
 
 
@@ -312,15 +327,10 @@ def store_sections(db: str | Path, directory: Path, *, drawings: int = 3,
     added = extra_sections(extra, directory, plugin_manager)
     from .report import results_report
     from .screening import FEASIBLE, stage_settings, stage_topology
-    from .store import Store
     from .draw import draw_topology
 
     report = results_report(db, directory / "plots")
-    store = Store(db, create=False, field="DB")
-    try:
-        records = {entry["plan"]: store.get_plan(entry["plan"]) for entry in report["stages"]}
-    finally:
-        store.close()
+    records = report["plans"]
     sections = []
     for entry in report["stages"]:
         rows = [[rank, row["genome"], row.get("class"), row.get("name"), row["status"], row["score"],
@@ -350,7 +360,8 @@ def store_sections(db: str | Path, directory: Path, *, drawings: int = 3,
     return sections + added
 
 
-def write_store_report(db: str | Path, path: str | Path, *, extra: Sequence[tuple[str, Any]] = ()) -> Path:
+def write_store_report(db: str | Path, path: str | Path, *, extra: Sequence[tuple[str, Any]] = (),
+                       option: str | None = None) -> Path:
     """Write the HTML page of a screening store to ``path``.
 
     Parameters
@@ -362,11 +373,13 @@ def write_store_report(db: str | Path, path: str | Path, *, extra: Sequence[tupl
     extra
         ``(file, data)`` of further results for the plugins' sections (the JSON of
         ``ashev validate --json``).
+    option
+        The command-line option that named ``path``, for a message (``-o``).
     """
     with tempfile.TemporaryDirectory() as scratch:
         text = page(f"Screening results: {Path(db).name}", store_sections(db, Path(scratch), extra=extra),
                     subtitle=f"ashev {_version()}: every stage ranked, the best designs drawn and run")
     from .outputs import write_text
 
-    write_text(path, text, "-o")
+    write_text(path, text, option, kept="the store is unchanged")
     return Path(path)

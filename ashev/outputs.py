@@ -59,8 +59,11 @@ def check_file(path: str | os.PathLike | None, option: str, *, stdout: bool = Tr
 
 
 def _same(resolved: Path, other) -> bool:
+    """The same file: one path, or two names of one file (a hard link)."""
     try:
-        return resolved == Path(other).resolve()
+        if resolved == Path(other).resolve():
+            return True
+        return resolved.exists() and Path(other).exists() and os.path.samefile(resolved, other)
     except (RuntimeError, OSError):
         return False
 
@@ -121,13 +124,17 @@ def safe_name(text: str) -> str:
     return cleaned or "_"
 
 
-def write_text(path: str | os.PathLike, text: str, option: str) -> None:
-    """Write ``text`` to ``path``; if that fails, print it to standard output so that nothing
-    computed is lost, and say so in one line (an :class:`InputError`)."""
+def write_text(path: str | os.PathLike, text: str, option: str | None, *, kept: str | None = None) -> None:
+    """Write ``text`` to ``path``; if that fails, say so in one line (an :class:`InputError`).
+
+    Without ``kept`` the text is printed first, so that nothing computed is lost (a run's
+    JSON); with it (an HTML page of a megabyte, which no terminal wants) the message says where
+    the result is kept instead ("the run's summary is above")."""
     try:
         Path(path).write_text(text, encoding="utf-8")
     except OSError as exc:
-        sys.stdout.write(text if text.endswith("\n") else text + "\n")
-        sys.stdout.flush()
-        raise InputError(f"cannot be written ({exc.strerror}); what it would hold is printed above", file=path,
-                         field=option) from None
+        if kept is None:
+            sys.stdout.write(text if text.endswith("\n") else text + "\n")
+            sys.stdout.flush()
+        raise InputError(f"cannot be written ({exc.strerror}); {kept or 'what it would hold is printed above'}",
+                         file=path, field=option) from None

@@ -25,6 +25,7 @@ def pyplot():
     import matplotlib
 
     matplotlib.use("Agg")
+    matplotlib.rcParams["svg.fonttype"] = "none"  # SVG text stays text: searchable, selectable
     import matplotlib.pyplot as plt
 
     return plt
@@ -241,17 +242,17 @@ def energy_plot(report, stem: Path, formats: Sequence[str] = ("png",), *, title:
     for x, role in ((0, "input"), (1, "output")):
         for name, kwh in report[role].items():
             if kwh > 0:
-                sides[x].append((name, kwh))
-            elif kwh < 0:
-                sides[1 - x].append((name, -kwh))
+                sides[x].append((name, kwh, f"{role}: {name} {kwh:.3f} kWh"))
+            elif kwh < 0:  # drawn on the other side, named by its own role and sign
+                sides[1 - x].append((name, -kwh, f"{role}: {name} {kwh:.3f} kWh (drawn as {'out' if x == 0 else 'in'})"))
     fig, ax = plt.subplots(figsize=(8, 5))
     colours = plt.get_cmap("tab20").colors
     total = max(report["total_input"], report["total_output"], 1e-9)
     for x, items in sides.items():
         bottom = 0.0
-        for i, (name, kwh) in enumerate(sorted(items, key=lambda item: -item[1])):
+        for i, (name, kwh, label) in enumerate(sorted(items, key=lambda item: -item[1])):
             ax.bar(x, kwh, bottom=bottom, color=colours[(2 * i + x) % len(colours)], edgecolor="white", width=0.6,
-                   label=f"{'in' if x == 0 else 'out'}: {name} {kwh:.3f} kWh")
+                   label=label)
             if kwh > 0.04 * total:
                 ax.text(x, bottom + kwh / 2, f"{kwh:.3f}", ha="center", va="center", fontsize=8)
             bottom += kwh
@@ -297,7 +298,12 @@ def ranked_plot(rows: Sequence[dict], stem: Path, title: str, formats: Sequence[
         positions = np.arange(len(shown))
         scores = [r["score"] for r in shown]
         ax.hlines(positions, min(scores), scores, color="0.85", lw=0.8, zorder=1)
-        ax.scatter(scores, positions, s=28, color="#1f77b4", zorder=3)
+        kept = np.array([bool(r.get("passed", True)) for r in shown])
+        ax.scatter(np.array(scores)[kept], positions[kept], s=28, color="#1f77b4", zorder=3,
+                   label="kept for the next stage")
+        if (~kept).any():
+            ax.scatter(np.array(scores)[~kept], positions[~kept], s=28, facecolors="white", edgecolors="#1f77b4",
+                       zorder=3, label="not kept")
         labels = []
         for rank, row in enumerate(shown, 1):
             label = row.get("name") or row["genome"]
@@ -314,6 +320,8 @@ def ranked_plot(rows: Sequence[dict], stem: Path, title: str, formats: Sequence[
     more = f"; {len(good) - len(shown)} more not drawn" if len(good) > len(shown) else ""
     ax.set_xlabel("score [g] (fuel, plus any state-of-charge penalty)")
     ax.set_title(f"{title}: {len(good)} feasible{more}", fontsize=10)
+    if shown:  # below the axes: it hides no design
+        ax.legend(loc="upper left", bbox_to_anchor=(0.0, -0.14), ncol=2, fontsize="small", frameon=False)
     ax.grid(axis="x", alpha=0.3)
     statuses: dict[str, int] = {}
     for row in failed:
@@ -329,10 +337,10 @@ def ranked_plot(rows: Sequence[dict], stem: Path, title: str, formats: Sequence[
         from matplotlib.ticker import MaxNLocator
 
         side.xaxis.set_major_locator(MaxNLocator(integer=True))
+        side.set_xlabel("designs [count]")
     else:
         side.text(0.5, 0.5, "none failed", ha="center", va="center", transform=side.transAxes)
-        side.set_yticks([])
-    side.set_xlabel("designs [count]")
+        side.axis("off")
     side.set_title(f"failed: {len(failed)}, by status", fontsize=9)
     fig.tight_layout()
     return save_figure(fig, stem, formats)

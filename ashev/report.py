@@ -193,9 +193,8 @@ def enumeration_report(space_ref=None, *, assemble_each: bool = True, write_dir=
 
 def results_report(db, plot_dir=None, formats=("png",)) -> dict[str, Any]:
     """Every stage of a store, ranked by score; optionally the ranked-score plot of every stage
-    (Fig. 7.3) and the DP plots of the best topology of each plan's last stage, in ``formats``."""
-    from pathlib import Path
-
+    (Fig. 7.3) and the DP plots of the best topology of each plan's last stage, in ``formats``
+    (:func:`results_plots`)."""
     from .outputs import check_folder
     from .store import Store
 
@@ -209,28 +208,37 @@ def results_report(db, plot_dir=None, formats=("png",)) -> dict[str, Any]:
     stages: dict[tuple[str, str], list[dict]] = {}
     for row in rows:
         stages.setdefault((row["plan"], row["stage"]), []).append(row)
-    report = {"stages": []}
+    report = {"stages": [], "plans": records}
     for (plan, stage), members in stages.items():
         members.sort(key=lambda r: (r["score"], r["genome"]))
         report["stages"].append({"plan": plan, "stage": stage, "passed": sum(r["passed"] for r in members),
                                  "rows": members})
     if plot_dir:
-        from .plots import ranked_plot
-        from .screening import FEASIBLE
+        results_plots(report, plot_dir, formats)
+    return report
 
+
+def results_plots(report: dict[str, Any], plot_dir, formats=("png",)) -> None:
+    """Add the plots to a :func:`results_report`: each stage's ranked chart (``plot``,
+    ``plots``) and the best design's DP plots of each plan's last stage (``best_plots``). A
+    file that cannot be written is one line naming it (the tables are printed before)."""
+    from pathlib import Path
+
+    from .plots import ranked_plot
+    from .screening import FEASIBLE
+
+    with kept_on_failure(plot_dir, "--plot", "the tables are above; the store is unchanged"):
         Path(plot_dir).mkdir(parents=True, exist_ok=True)
         for entry in report["stages"]:
             stem = Path(plot_dir) / safe_name(f"ranked_{entry['plan']}_{entry['stage']}")
-            with kept_on_failure(plot_dir, "--plot", "the store is unchanged"):
-                paths = ranked_plot(entry["rows"], stem, f"{entry['plan']}: stage {entry['stage']}, ranked by score",
-                                    formats, feasible=FEASIBLE)
+            paths = ranked_plot(entry["rows"], stem, f"{entry['plan']}: stage {entry['stage']}, ranked by score",
+                                formats, feasible=FEASIBLE)
             entry["plot"] = str(paths[0])
             entry["plots"] = [str(p) for p in paths]
-        for plan, record in records.items():
+        for plan, record in report["plans"].items():
             last = [e for e in report["stages"] if e["plan"] == plan][-1]
             directory = Path(plot_dir) / safe_name(f"best_{plan}_{last['stage']}")
             last["best_plots"] = [str(p) for p in _best_plots(plan, record, last, directory, formats)]
-    return report
 
 
 def _best_plots(plan: str, record: dict | None, entry: dict, directory, formats=("png",)) -> list:

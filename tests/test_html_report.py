@@ -100,3 +100,16 @@ def test_a_validation_that_no_plugin_reads_is_refused_before_the_page(tmp_path, 
     other.write_text('{"cycles": []}')
     assert main(["report", str(db), "-o", str(tmp_path / "r.html"), "--validation", str(other)]) == 2
     assert "other.json" in capsys.readouterr().err and not (tmp_path / "r.html").exists()
+
+
+def test_results_print_their_tables_before_a_plot_fails(tmp_path, capsys):
+    db = tmp_path / "store.db"
+    assert main(["screen", str(write_plan(tmp_path, STAGES)), "--db", str(db)]) == 0
+    capsys.readouterr()
+    plots = tmp_path / "plots"
+    plots.mkdir()
+    (plots / "best_test_one").write_text("a file where a folder goes")
+    assert main(["results", str(db), "--plot", str(plots)]) == 2
+    captured = capsys.readouterr()
+    assert "stage one (test)" in captured.out and QUICK_GENOMES[0] in captured.out
+    assert captured.err.count("\n") == 1 and "--plot" in captured.err and "tables are above" in captured.err

@@ -42,3 +42,29 @@ def test_a_word_taken_as_the_json_file_is_said(capsys):
 def test_a_json_file_that_cannot_be_written_fails_before_any_work(tmp_path, capsys):
     assert main(["table", "powersplit", "--json", str(tmp_path / "no" / "such.json")]) == 2
     assert "--json" in capsys.readouterr().err
+
+
+def test_a_hard_link_to_an_input_is_refused_as_that_input(tmp_path, capsys):
+    from support import REPO
+
+    topology = tmp_path / "powersplit.yaml"
+    topology.write_text((REPO / "topologies" / "powersplit.yaml").read_text())
+    link = tmp_path / "page.html"
+    import os
+
+    os.link(topology, link)
+    assert main(["run", str(topology), "--html", str(link)]) == 2
+    assert "reads or writes" in capsys.readouterr().err
+    assert topology.read_text().startswith("name: powersplit")
+
+
+def test_plot_format_goes_with_plot(capsys):
+    assert main(["run", "powersplit", "--plot-format", "svg"]) == 2
+    assert "--plot-format" in capsys.readouterr().err
+
+
+def test_a_page_that_cannot_be_written_is_not_dumped_on_the_terminal(capsys):
+    assert main(["run", "powersplit", "--cycle", "hwfet_start", "--grid", "bat.soc=51", "--html", "/dev/full"]) == 2
+    captured = capsys.readouterr()
+    assert "status:" in captured.out and "<html" not in captured.out  # the summary, not the page
+    assert "--html" in captured.err and "summary is above" in captured.err

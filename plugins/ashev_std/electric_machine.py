@@ -241,6 +241,8 @@ def ashev_component_plots(component, series, directory, formats):
                linewidths=0.6, label=f"operating points ({int(used.sum())} steps; area by energy converted)")
     ax.axhline(0.0, color="0.6", lw=0.5)
     ax.axvline(0.0, color="0.6", lw=0.5)
+    ax.set_xlim(-1.02 * top * RPM_PER_RAD_S, 1.02 * top * RPM_PER_RAD_S)
+    ax.set_ylim(-1.08 * peak, 1.08 * peak)  # the whole envelope
     ax.set_xlabel("speed [rpm]")
     ax.set_ylabel("torque [N*m] (motoring where torque and speed share a sign)")
     ax.set_title(f"{component.name}: efficiency map and the run's operating points", fontsize=10)

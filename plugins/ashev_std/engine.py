@@ -307,7 +307,9 @@ def ashev_component_plots(component, series, directory, formats):
     bsfc = component.fuel_rate(t, w) / (t * w / 3.6e6)
     bsfc[t > component.max_torque(w)] = np.nan
     fig, ax = plt.subplots(figsize=(8, 5))
-    contours = ax.contour(w * 60 / (2 * np.pi), t, bsfc, levels=np.arange(220, 420, 15), cmap="viridis")
+    best = float(np.nanmin(bsfc))  # contours from just above the best point, over the usual range of a map
+    levels = np.unique(np.round(np.linspace(best + 3.0, min(float(np.nanpercentile(bsfc, 90)), best + 180.0), 12)))
+    contours = ax.contour(w * 60 / (2 * np.pi), t, bsfc, levels=levels, cmap="viridis")
     ax.clabel(contours, fmt="%d", fontsize=7)
     ax.plot(speeds * 60 / (2 * np.pi), full, "k-", label="full load")
     ax.plot([], [], color=plt.get_cmap("viridis")(0.5), label="BSFC contours [g/kWh]")
@@ -321,6 +323,10 @@ def ashev_component_plots(component, series, directory, formats):
     ax.set_xlabel("speed [rpm]")
     ax.set_ylabel("torque [N*m]")
     ax.set_title(f"{component.name}: BSFC [g/kWh] and the run's operating points", fontsize=10)
-    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize="small", frameon=False)
+    rpm = speeds * 60 / (2 * np.pi)
+    margin = 0.03 * (rpm[-1] - rpm[0])
+    ax.set_xlim(rpm[0] - margin, rpm[-1] + margin)  # the points at the map's ends are whole
+    ax.set_ylim(0.0, 1.08 * float(full.max()))
+    ax.legend(loc="upper left", bbox_to_anchor=(0.0, -0.12), fontsize="small", frameon=False, ncol=3)
     fig.tight_layout()
     return save_figure(fig, Path(directory) / f"{component.name}_map", formats)

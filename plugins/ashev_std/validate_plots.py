@@ -30,11 +30,12 @@ def write_validation_plots(records: list[dict[str, Any]], directory: str | Path)
                         alpha=shade, lw=0, label=f"±{band:.0%}")
     for cls, marker in zip(classes, MARKERS):
         mine = [r for r in done if r["class"] == cls]
-        ax.scatter([r["measured_g"] for r in mine], [r["dp_g"] for r in mine], marker=marker, color="tab:blue",
-                   label=f"DP, {cls.replace('_', ' ')}")
+        ax.scatter([r["measured_g"] for r in mine], [r["dp_g"] for r in mine], marker=marker, color="tab:blue", s=22,
+                   zorder=3, label=f"DP, {cls.replace('_', ' ')}")
         ruled = [r for r in mine if r["rule_g"] is not None]
-        ax.scatter([r["measured_g"] for r in ruled], [r["rule_g"] for r in ruled], marker=marker,
-                   facecolors="none", edgecolors="tab:red", label=f"rule, {cls.replace('_', ' ')}")
+        # The rule's open markers are larger and on top: one the DP's point would hide shows round it.
+        ax.scatter([r["measured_g"] for r in ruled], [r["rule_g"] for r in ruled], marker=marker, s=90, zorder=4,
+                   facecolors="none", edgecolors="tab:red", linewidths=1.2, label=f"rule, {cls.replace('_', ' ')}")
     ax.set_xlim(0, top)
     ax.set_ylim(0, top)
     ax.set_xlabel("measured fuel (EPA test, carbon balance) [g]")
