@@ -64,6 +64,15 @@ def assert_rendered(attributes: dict[str, str], pixels: np.ndarray, images: int)
     assert len(colours) > 200 and pixels[..., :3].std() > 0.05
 
 
+@pytest.fixture(scope="module")
+def store(tmp_path_factory):
+    """A screened store of the test plan (two designs, one stage), shared by this module."""
+    folder = tmp_path_factory.mktemp("store")
+    db = folder / "store.db"
+    assert main(["screen", str(write_plan(folder, STAGES)), "--db", str(db)]) == 0
+    return db
+
+
 def test_run_page_is_self_contained_and_renders(tmp_path, capsys):
     page = tmp_path / "run.html"
     assert main(["run", "powersplit", "--cycle", "hwfet_start", "--grid", "bat.soc=101", "--html", str(page)]) == 0
@@ -77,11 +86,9 @@ def test_run_page_is_self_contained_and_renders(tmp_path, capsys):
     assert_rendered(attributes, pixels, images)
 
 
-def test_store_page_ranks_every_stage_and_renders(tmp_path, capsys):
-    db = tmp_path / "store.db"
-    assert main(["screen", str(write_plan(tmp_path, STAGES)), "--db", str(db)]) == 0
+def test_store_page_ranks_every_stage_and_renders(store, tmp_path, capsys):
     page = tmp_path / "report.html"
-    assert main(["report", str(db), "-o", str(page), "--json", str(tmp_path / "report.json")]) == 0
+    assert main(["report", str(store), "-o", str(page), "--json", str(tmp_path / "report.json")]) == 0
     assert json.loads((tmp_path / "report.json").read_text())["wrote"] == str(page)
     text = page.read_text(encoding="utf-8")
     assert_self_contained(text)
@@ -93,23 +100,18 @@ def test_store_page_ranks_every_stage_and_renders(tmp_path, capsys):
     assert_rendered(attributes, pixels, images)
 
 
-def test_a_validation_that_no_plugin_reads_is_refused_before_the_page(tmp_path, capsys):
-    db = tmp_path / "store.db"
-    assert main(["screen", str(write_plan(tmp_path, STAGES)), "--db", str(db)]) == 0
+def test_a_validation_that_no_plugin_reads_is_refused_before_the_page(store, tmp_path, capsys):
     other = tmp_path / "other.json"
     other.write_text('{"cycles": []}')
-    assert main(["report", str(db), "-o", str(tmp_path / "r.html"), "--validation", str(other)]) == 2
+    assert main(["report", str(store), "-o", str(tmp_path / "r.html"), "--validation", str(other)]) == 2
     assert "other.json" in capsys.readouterr().err and not (tmp_path / "r.html").exists()
 
 
-def test_results_print_their_tables_before_a_plot_fails(tmp_path, capsys):
-    db = tmp_path / "store.db"
-    assert main(["screen", str(write_plan(tmp_path, STAGES)), "--db", str(db)]) == 0
-    capsys.readouterr()
+def test_results_print_their_tables_before_a_plot_fails(store, tmp_path, capsys):
     plots = tmp_path / "plots"
     plots.mkdir()
     (plots / "best_test_one").write_text("a file where a folder goes")
-    assert main(["results", str(db), "--plot", str(plots)]) == 2
+    assert main(["results", str(store), "--plot", str(plots)]) == 2
     captured = capsys.readouterr()
     assert "stage one (test)" in captured.out and QUICK_GENOMES[0] in captured.out
     assert captured.err.count("\n") == 1 and "--plot" in captured.err and "tables are above" in captured.err
