@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import Field, model_validator
 from tqdm import tqdm
 
 from .component import InputModel
@@ -185,6 +185,27 @@ def _init_worker() -> None:
     numba.set_num_threads(1)
 
 
+def one_compute_thread() -> None:
+    """One numba thread for the task running in this thread. numba's thread count is per
+    calling thread, so a Dask worker's executor thread sets it here, before the task's DP:
+    the cluster's workers (``--nworkers`` x ``--nthreads``), not numba, then use the cores,
+    and a deployment need set nothing. Measured on the quick plan with two plain ``dask
+    worker`` processes on 2 cores: 45 s and 194 s with numba's default threads, against 4.6 s
+    with ``NUMBA_NUM_THREADS=1`` exported by hand."""
+    import numba
+
+    if numba.get_num_threads() != 1:
+        numba.set_num_threads(1)
+
+
+def evaluate_on_cluster(task: dict[str, Any]) -> dict[str, Any]:
+    """:func:`evaluate_point` as a Dask worker runs it: with one compute thread, and no
+    compile-ahead helper (the worker's cores are the cluster's)."""
+    os.environ["ASHEV_COMPILE_AHEAD"] = "0"
+    one_compute_thread()
+    return evaluate_point(task)
+
+
 def task_topology(task: dict[str, Any]):
     """The topology of one evaluation: the genome's, at the task's scale factors and grids."""
     import ashev
@@ -245,6 +266,8 @@ def stage_settings(plan: str, record: dict | None, stage: str):
 
 def evaluate_point(task: dict[str, Any]) -> dict[str, Any]:
     """Size one topology at one point and score it: the unit of work of a screen."""
+    import numba
+
     from .runner import run
 
     start = time.perf_counter()
@@ -256,6 +279,10 @@ def evaluate_point(task: dict[str, Any]) -> dict[str, Any]:
         "final_state": {k: v["final"] for k, v in result.states.items()},
         "missed_steps": len(result.missed_steps),
         "seconds": time.perf_counter() - start,
+        # where the evaluation's time went (benchmarks/bench_screen.py --profile), and how many
+        # compute threads its DP had
+        "timings_s": {k: result.timings.get(k, 0.0) for k in ("assemble", "table", "dp")},
+        "threads": numba.get_num_threads(),
     }
 
 
@@ -300,7 +327,7 @@ class DaskExecutor:
         self.capacity = max(1, sum(w.get("nthreads", 1) for w in workers.values()))
 
     def submit(self, task):
-        return self.client.submit(evaluate_point, task, pure=False)
+        return self.client.submit(evaluate_on_cluster, task, pure=False)
 
     def wait(self, futures, timeout=None):
         from distributed import wait as dask_wait
@@ -322,6 +349,12 @@ class ScreenResult:
     reused: int = 0
     stages: dict[str, dict[str, Any]] = field(default_factory=dict)
     wall_s: dict[str, float] = field(default_factory=dict)
+    # per stage: the coordinator's seconds by activity ("store", "submit", "wait", "result";
+    # the rest of the stage's wall time is the searches' own bookkeeping) and the evaluated
+    # points' worker seconds by phase ("assemble", "table", "dp", "evaluation" in all), for
+    # benchmarks/bench_screen.py --profile
+    profile: dict[str, dict[str, float]] = field(default_factory=dict)
+    capacity: int = 1  # evaluations the executor runs at once
 
 
 def evaluation_key(topology: dict, scales: dict, stage: StageSpec, cycle_digest: str, context: dict) -> str:
@@ -352,12 +385,13 @@ def screen(plan: Plan, store, *, workers: int = 1, scheduler=None, progress: boo
     }
     store.put_plan(plan.name, plan_record(plan.spec))
     executor = DaskExecutor(scheduler) if scheduler is not None else LocalExecutor(workers)
-    result = ScreenResult()
+    result = ScreenResult(capacity=executor.capacity)
     survivors = list(plan.genomes)
     starts: dict[str, dict[str, float]] = {}
     try:
         for stage in plan.spec.stages:
             began = time.perf_counter()
+            evaluated_before = result.evaluated
             cycle = load_cycle(stage.cycle)
             cycle_digest = digest([np.asarray(cycle.speed_m_per_s).tolist(), np.asarray(cycle.grade).tolist()])
             searches, topologies, counts = {}, {}, {}
@@ -376,6 +410,15 @@ def screen(plan: Plan, store, *, workers: int = 1, scheduler=None, progress: boo
                 counts[genome] = 0
             pending: dict[Any, tuple[str, tuple, str]] = {}
             waiting: set[tuple[str, tuple]] = set()
+            clock = result.profile.setdefault(stage.name, dict.fromkeys(
+                ("store", "submit", "wait", "result", "assemble", "table", "dp", "evaluation"), 0.0))
+
+            def timed(what, call, *args, **kwargs):
+                start = time.perf_counter()
+                try:
+                    return call(*args, **kwargs)
+                finally:
+                    clock[what] += time.perf_counter() - start
 
             def scales_at(genome, point):
                 """Factors of an evaluation: this stage's point over the last stage's optimum."""
@@ -401,17 +444,17 @@ def screen(plan: Plan, store, *, workers: int = 1, scheduler=None, progress: boo
                     for point in points:
                         scales = scales_at(genome, point)
                         key = evaluation_key(topologies[genome], scales, stage, cycle_digest, context)
-                        stored = store.get(key)
+                        stored = timed("store", store.get, key)
                         if stored is not None:
                             result.reused += 1
                             answered[point] = stored
                             continue
                         waiting.add((genome, point))
-                        if not store.claim(key):  # another screen on this store evaluates it
+                        if not timed("store", store.claim, key):  # another screen on this store evaluates it
                             elsewhere[(genome, point)] = key
                             continue
                         task = stage_task(topologies[genome], scales, stage, f"{plan.name}:{stage.name}:{genome}")
-                        pending[executor.submit(task)] = (genome, point, key)
+                        pending[timed("submit", executor.submit, task)] = (genome, point, key)
                     if not answered:
                         return
                     record(genome, answered)
@@ -462,13 +505,17 @@ def screen(plan: Plan, store, *, workers: int = 1, scheduler=None, progress: boo
                 pump(genome)
             fill()
             while pending or elsewhere:
-                done = executor.wait(list(pending), timeout=ELSEWHERE_POLL_S if elsewhere else None) if pending \
-                    else time.sleep(ELSEWHERE_POLL_S) or set()
+                done = timed("wait", executor.wait, list(pending), timeout=ELSEWHERE_POLL_S if elsewhere else None) \
+                    if pending else time.sleep(ELSEWHERE_POLL_S) or set()
                 for future in done:
                     genome, point, key = pending.pop(future)
                     waiting.discard((genome, point))
-                    value = future.result()
-                    store.put(key, plan.name, stage.name, genome, scales_at(genome, point), stage.cycle, value)
+                    value = timed("result", future.result)
+                    timed("store", store.put, key, plan.name, stage.name, genome, scales_at(genome, point), stage.cycle,
+                          value)
+                    clock["evaluation"] += value.get("seconds", 0.0)
+                    for phase, seconds in value.get("timings_s", {}).items():
+                        clock[phase] += seconds
                     result.evaluated += 1
                     record(genome, {point: value})
                     pump(genome)
@@ -492,7 +539,8 @@ def screen(plan: Plan, store, *, workers: int = 1, scheduler=None, progress: boo
                 store.put_stage(plan.name, stage.name, row["genome"], row)
             survivors = [g for g in survivors if g in passed]
             starts = {row["genome"]: row["scales"] for row in rows}
-            result.stages[stage.name] = {"entered": len(rows), "passed": len(survivors)}
+            result.stages[stage.name] = {"entered": len(rows), "passed": len(survivors),
+                                         "evaluated": result.evaluated - evaluated_before}
             result.wall_s[stage.name] = time.perf_counter() - began
     finally:
         executor.close()

@@ -269,6 +269,14 @@ class Store:
             out.append(record)
         return out
 
+    def evaluation_results(self, plan: str | None = None) -> list[dict[str, Any]]:
+        """Every stored evaluation (of ``plan``, or of all): its stage and genome beside the
+        worker's record (status, score, seconds, timings, threads)."""
+        query = "SELECT key, plan, stage, genome, result FROM evaluations"
+        rows = self.connection.execute(query + (" WHERE plan = ?" if plan else ""), (plan,) if plan else ()).fetchall()
+        return [{"plan": p, "stage": stage, "genome": genome,
+                 "result": self._json(result, dict, f"evaluation {key[:12]}")} for key, p, stage, genome, result in rows]
+
     def count(self) -> int:
         return self.connection.execute("SELECT COUNT(*) FROM evaluations").fetchone()[0]
 

@@ -1,48 +1,116 @@
-"""Wall time of screening: the quick plan with 1 and 2 workers (the speed-up), and with
-``--full`` every stage of the thesis's plan (about 40 minutes on 2 cores).
+"""Wall time of screening: the quick plan with 1 and 2 workers (the speed-up); with ``--full``
+every stage of the thesis's plan (with ``--workers``), checked against the recorded ranking
+(``thesis_top20.json``: the same best design and at least 18 of the 20 best in common); with
+``--stage1`` the thesis plan's first stage with 1 and 2 workers (its speed-up).
 
-Each run starts from an empty store in a temporary folder, so nothing is reused.
+``--profile`` prints, for every stage run, where an evaluation's time went: in the worker (the
+assembly, the lookup table, the DP and the rest of the evaluation) and in the coordinator (the
+pattern searches' bookkeeping, the store, submitting tasks and unpacking their results), and
+the worker time left idle or in transit (the workers' capacity over the stage's wall time less
+their evaluations' seconds). Each run starts from an empty store in a temporary folder, so
+nothing is reused; the 1-minute load is printed before each run (a figure measured above 0.3
+is flagged).
 
-    python benchmarks/bench_screen.py [--full] [--workers 2]
+    python benchmarks/bench_screen.py [--full] [--stage1] [--profile] [--workers 2] [--keep DB]
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
+import json
+import os
+import shutil
 import tempfile
 import time
 from pathlib import Path
 
-from ashev.screening import load_plan, screen
+from record_thesis_ranking import REFERENCE, compare, ranking
+
+from ashev.screening import Plan, load_plan, screen
 from ashev.store import Store
 
 
-def timed(plan_name: str, workers: int, folder: Path):
-    store = Store(folder / f"{plan_name}_{workers}.db")
+def load() -> str:
+    one = os.getloadavg()[0]
+    return f"load {one:.2f}" + (" (busy: above 0.3)" if one > 0.3 else "")
+
+
+def timed(plan: Plan, workers: int, db: Path):
+    before = load()
+    store = Store(db)
     start = time.perf_counter()
-    result = screen(load_plan(plan_name), store, workers=workers)
+    result = screen(plan, store, workers=workers)
     wall = time.perf_counter() - start
     store.close()
-    return wall, result
+    return wall, result, before
+
+
+def first_stage(plan: Plan) -> Plan:
+    return dataclasses.replace(plan, spec=plan.spec.model_copy(update={"stages": plan.spec.stages[:1]}))
+
+
+def print_profile(label: str, result) -> None:
+    """Per stage, the mean milliseconds of one evaluation by where they went."""
+    for stage, clock in result.profile.items():
+        n = max(1, result.stages[stage]["evaluated"])
+        wall = result.wall_s[stage]
+        worker = {"assemble": clock["assemble"], "table": clock["table"], "dp": clock["dp"],
+                  "evaluation rest": clock["evaluation"] - clock["assemble"] - clock["table"] - clock["dp"]}
+        coordinator = {"store": clock["store"], "submit": clock["submit"], "results": clock["result"]}
+        coordinator["search bookkeeping"] = wall - clock["wait"] - sum(coordinator.values())
+        idle = result.capacity * wall - clock["evaluation"]
+        parts = ", ".join(f"{k} {1e3 * v / n:.1f}" for k, v in worker.items())
+        coord = ", ".join(f"{k} {1e3 * v / n:.1f}" for k, v in coordinator.items())
+        print(f"  profile {label} stage {stage} ({result.stages[stage]['evaluated']} evaluations, "
+              f"{wall:.1f} s on {result.capacity} workers), ms per evaluation:\n"
+              f"    worker: {parts}\n    coordinator: {coord}\n"
+              f"    worker capacity idle or in transit: {1e3 * idle / n:.1f} "
+              f"({100 * idle / max(1e-9, result.capacity * wall):.0f} % of it)")
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--full", action="store_true")
+    parser.add_argument("--stage1", action="store_true")
+    parser.add_argument("--profile", action="store_true")
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--keep", help="copy the thesis plan's store here (with --full)")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
-        one, result = timed("quick", 1, folder)
-        two, _ = timed("quick", 2, folder)
-        print(f"quick plan: evaluations={result.evaluated} wall_1_worker_s={one:.1f} wall_2_workers_s={two:.1f} "
-              f"speedup={one / two:.2f}")
+        quick = load_plan("quick")
+        one, result, load_one = timed(quick, 1, folder / "quick_1.db")
+        two, result_two, load_two = timed(quick, 2, folder / "quick_2.db")
+        print(f"quick plan: evaluations={result.evaluated} wall_1_worker_s={one:.1f} [{load_one}] "
+              f"wall_2_workers_s={two:.1f} [{load_two}] speedup={one / two:.2f}")
+        if args.profile:
+            print_profile("quick, 2 workers", result_two)
+        if args.stage1:
+            stage1 = first_stage(load_plan("thesis"))
+            one, _, load_one = timed(stage1, 1, folder / "stage1_1.db")
+            two, result, load_two = timed(stage1, 2, folder / "stage1_2.db")
+            print(f"thesis plan stage 1: evaluations={result.evaluated} wall_1_worker_s={one:.0f} [{load_one}] "
+                  f"wall_2_workers_s={two:.0f} [{load_two}] speedup={one / two:.2f}")
+            if args.profile:
+                print_profile("thesis stage 1, 2 workers", result)
         if args.full:
-            wall, result = timed("thesis", args.workers, folder)
+            db = folder / "thesis.db"
+            wall, result, before = timed(load_plan("thesis"), args.workers, db)
             for stage, counts in result.stages.items():
                 print(f"thesis plan stage {stage}: {counts['entered']} -> {counts['passed']} "
-                      f"wall_s={result.wall_s[stage]:.0f}")
-            print(f"thesis plan: workers={args.workers} evaluations={result.evaluated} wall_s={wall:.0f}")
+                      f"evaluations={counts['evaluated']} wall_s={result.wall_s[stage]:.0f}")
+            print(f"thesis plan: workers={args.workers} evaluations={result.evaluated} wall_s={wall:.0f} [{before}]")
+            if args.profile:
+                print_profile(f"thesis, {args.workers} workers", result)
+            reference = json.loads(REFERENCE.read_text())
+            _, ranked, _ = ranking(db)
+            check = compare(ranked, reference)
+            print(f"ranking against {REFERENCE.name} (commit {reference['commit'][:10]}): "
+                  f"same_best={str(check['same_best']).lower()} common_top20={check['common']}/{check['of']} "
+                  f"best={check['best']}")
+            if args.keep:
+                shutil.copyfile(db, args.keep)
 
 
 if __name__ == "__main__":
