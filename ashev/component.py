@@ -418,9 +418,26 @@ def _holds(value: Any, kind: type) -> bool:
     """Whether ``value``, or any value nested in its mappings and lists, is a ``kind``."""
     if isinstance(value, kind):
         return True
-    if isinstance(value, Mapping):
+    if isinstance(value, dict):  # the usual case, without the abstract class's slower check
         return any(_holds(v, kind) for v in value.values())
-    return isinstance(value, (list, tuple)) and any(_holds(v, kind) for v in value)
+    if isinstance(value, (list, tuple)):
+        return any(_holds(v, kind) for v in value)
+    return isinstance(value, collections.abc.Mapping) and any(_holds(v, kind) for v in value.values())
+
+
+_FIELD_KINDS: dict[tuple[type, str], tuple[bool, bool, bool]] = {}
+
+
+def _field_kinds(cls: type[BaseModel], name: str) -> tuple[bool, bool, bool]:
+    """Whether a field's type takes booleans, text, and whether it is a model, once per field:
+    a screen validates thousands of topologies, and walking the annotations each time was
+    most of a topology's build."""
+    key = (cls, name)
+    kinds = _FIELD_KINDS.get(key)
+    if kinds is None:
+        annotation = cls.model_fields[name].annotation
+        kinds = _FIELD_KINDS[key] = (_admits_bool(annotation), _admits_str(annotation), _is_model(annotation))
+    return kinds
 
 
 def _first_str(value: Any) -> str:
@@ -445,13 +462,14 @@ class InputModel(BaseModel):
     @field_validator("*", mode="before")
     @classmethod
     def _no_boolean_numbers(cls, value: Any, info: ValidationInfo) -> Any:
-        annotation = cls.model_fields[info.field_name].annotation
-        if not _admits_bool(annotation) and not _is_model(annotation) and _holds(value, bool):
+        admits_bool, admits_str, is_model = _field_kinds(cls, info.field_name)
+        if not admits_bool and not is_model and _holds(value, bool):
             raise ValueError("a boolean is not a number" if not isinstance(value, (list, tuple))
                              else "holds a boolean where numbers are expected")
+        annotation = cls.model_fields[info.field_name].annotation
         if annotation in (bool, typing.Optional[bool]) and value is not None and not isinstance(value, bool):
             raise ValueError("expected true or false")
-        if not _admits_str(annotation) and not _is_model(annotation) and _holds(value, str):
+        if not admits_str and not is_model and _holds(value, str):
             raise ValueError(f"a text ({_first_str(value)!r}) is not a number; write the number without quotes")
         return value
 

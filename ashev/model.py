@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import types
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Mapping
@@ -230,22 +231,37 @@ class Model:
         shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
         if not self.mode_controls:
             return self._evaluate_combo((), arrays, params, shape)
-        index = {m: np.broadcast_to(arrays[m], shape).astype(int) for m in self.mode_controls}
-        result = {name: np.full(shape, np.nan) for name in self.variables}
+        # Each entry's mode combination as one code; the entries sorted by it (a stable sort of
+        # small integers is a radix sort), so that each combination's entries are one slice of
+        # the order: one gather per driver and one scatter per variable in all, where a mask
+        # per combination scanned every entry once per combination and variable.
         moded = [c for c in self.topology.instances.values() if c.modes]
+        size = int(np.prod(shape))
+        code = np.zeros(size, dtype=np.int64)
+        outside = np.zeros(size, dtype=bool)  # a mode index no mode has: NaN, as no combination
+        stride = 1
+        for component, control in zip(moded, self.mode_controls):
+            mode = np.broadcast_to(arrays[control], shape).ravel().astype(np.int64)
+            outside |= (mode < 0) | (mode >= len(component.modes))
+            code += mode * stride
+            stride *= len(component.modes)
+        code[outside] = stride
+        order = np.argsort(code.astype(np.int16 if stride < 2 ** 15 else np.int64), kind="stable")
+        starts = np.searchsorted(code[order], np.arange(stride + 1))
+        flat = {d: np.broadcast_to(a, shape).ravel() for d, a in arrays.items()}
+        result = {name: np.full(size, np.nan) for name in self.variables}
         for combo, solution in self.solutions.items():
-            mask = np.ones(shape, dtype=bool)
-            for component, mode_name, control in zip(moded, combo, self.mode_controls):
-                mask &= index[control] == component.modes.index(mode_name)
-            if not mask.any() or solution.status != OK:
+            c = sum(component.modes.index(mode_name) * math.prod(len(m.modes) for m in moded[:j])
+                    for j, (component, mode_name) in enumerate(zip(moded, combo)))
+            entries = order[starts[c]:starts[c + 1]]
+            if entries.size == 0 or solution.status != OK:
                 continue
-            # Only the entries in this mode combination are evaluated, as one flat array.
-            count = int(mask.sum())
-            subset = {d: np.broadcast_to(a, shape)[mask] for d, a in arrays.items()}
-            part = self._evaluate_combo(combo, subset, params, (count,))
+            subset = {d: a[entries] for d, a in flat.items()}
+            part = self._evaluate_combo(combo, subset, params, (entries.size,))
             for name, value in part.items():
                 if name in result:
-                    result[name][mask] = value
+                    result[name][entries] = value
+        result = {name: value.reshape(shape) for name, value in result.items()}
         for m in self.mode_controls:
             result[m] = np.broadcast_to(arrays[m], shape).copy()
         return result
