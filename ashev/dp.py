@@ -187,6 +187,7 @@ class Problem:
         J = np.empty((T + 1, G, n))
         bounds = np.empty((T + 1, 4, G))
         J[T], bounds[T] = self.terminal(free_end)
+        next_states: list = [None] * T  # each step's next discrete states, again in the forward pass
         iterator = range(T - 1, -1, -1)
         if self.options.progress:
             from tqdm import tqdm
@@ -196,18 +197,17 @@ class Problem:
         chunks = min(max(1, n // 256), 2 * numba.get_num_threads()) if work >= PARALLEL_RUN_WORK else 1
         for t in iterator:
             step = self.steps[t]
-            # Controls by row: a transition that returns a transposed view costs no copy here.
-            nxt = np.ascontiguousarray(self.next_continuous(step, self.grid).T)
-            nd = self.next_discrete(step)
+            nd = next_states[t] = self.next_discrete(step)
             split = factorise(nd) if G > 1 else None
             if split is None:
-                self._backward_slice(J[t + 1], bounds[t + 1], nxt, step.cost, nd, self.change, J[t], chunks)
+                self._backward_slice(J[t + 1], bounds[t + 1], self._next_rows(step), step.cost, nd, self.change, J[t],
+                                     chunks)
             else:
-                self._backward_factorised(J[t + 1], bounds[t + 1], nxt, step.cost, split, J[t], chunks)
+                self._backward_factorised(J[t + 1], bounds[t + 1], step, split, J[t], chunks)
             bounds[t] = self.boundaries(step, nd, J[t], J[t + 1], bounds[t + 1])
         backward_s = time.perf_counter() - start
         start = time.perf_counter()
-        solution = self.forward(J, bounds)
+        solution = self.forward(J, bounds, next_states)
         solution.backward_s = backward_s
         solution.forward_s = time.perf_counter() - start
         return solution
@@ -232,16 +232,24 @@ class Problem:
         else:
             dp_kernel.backward_step(*args, 0, J_out.shape[1])
 
-    def _backward_factorised(self, J_next, bounds_next, nxt, cost, split, J_out, chunks) -> None:
+    def _next_rows(self, step: Step) -> np.ndarray:
+        """Next states, controls by row (a transition that returns a transposed view costs no
+        copy here)."""
+        return np.ascontiguousarray(self.next_continuous(step, self.grid).T)
+
+    def _backward_factorised(self, J_next, bounds_next, step, split, J_out, chunks) -> None:
         """See :func:`factorise`: one pass per next discrete state over the controls leading
-        there, then the cheapest allowed move from every present state."""
+        there, then the cheapest allowed move from every present state. Each pass computes the
+        next states of its own controls only: gathering them from the whole step's table
+        copied that table once more per step."""
         no_change = np.zeros((1, J_out.shape[0]))
 
         def best_over(chosen, g2):
             row = np.empty((1, J_out.shape[1]))
-            self._backward_slice(J_next, bounds_next, np.ascontiguousarray(nxt[chosen]),
-                                 np.ascontiguousarray(cost[chosen]), np.full((1, chosen.size), g2, dtype=np.int64),
-                                 no_change, row, chunks)
+            part = Step(step.combos[chosen], np.ascontiguousarray(step.cost[chosen]), [a[chosen] for a in step.inputs],
+                        [])
+            self._backward_slice(J_next, bounds_next, self._next_rows(part), part.cost,
+                                 np.full((1, chosen.size), g2, dtype=np.int64), no_change, row, chunks)
             return row[0]
 
         factorised_backward(split, self.change, J_out, best_over)
@@ -275,7 +283,7 @@ class Problem:
                 best = (float(value[0]), g)
         return x, best[1], best[0]
 
-    def forward(self, J, bounds) -> DPSolution:
+    def forward(self, J, bounds, next_states=None) -> DPSolution:
         T = len(self.steps)
         x, g, to_go = self.initial_point(J[0], bounds[0])
         combos = np.full(T, -1, dtype=np.int64)
@@ -285,7 +293,7 @@ class Problem:
         missed = []
         switching = 0.0
         for t, step in enumerate(self.steps):
-            nd = self.next_discrete(step)
+            nd = next_states[t] if next_states is not None else self.next_discrete(step)
             point = np.array([x])
             lbx, lbJ, ubx, ubJ = bounds[t + 1]
             values = np.empty(1)
