@@ -13,9 +13,16 @@ them: anything at or above ``LIMIT`` is infeasible.
 from __future__ import annotations
 
 import math
+import os
 
-import numpy as np
-from numba import njit, prange
+# numba's OpenMP threads sleep between parallel loops rather than spin: a spinning thread on a
+# busy machine (a laptop, a shared node, a screen's workers) takes the core that the thread
+# it waits for needs. Read when numba first starts its threads, after this import; a value
+# the user set is kept.
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+
+import numpy as np  # noqa: E402
+from numba import njit, prange  # noqa: E402
 
 BIG = 1e30
 LIMIT = 1e20

@@ -25,13 +25,23 @@ on its example topology ``parallel_supercap`` over UDDS at the stated grid (defa
 
     two_state: grid=201x51 steps=<n> controls_per_step=<m> dp_s=<s> ns_per_point_control=<ns> ...
 
+Then the fixed-voltage DP again beside one CPU-bound background process (a busy laptop or a
+shared node), against its quiet time in the same run:
+
+    contention: dp_s_quiet=<s> dp_s_beside_busy_process=<s> ratio=<busy/quiet> threads=<numba's>
+
+Every figure line ends with the 1-minute load before it was measured, flagged above 0.3.
+
     python benchmarks/bench_dp.py [--points 2001] [--skip-baseline] [--two-state-grid 201x51 | --skip-two-state]
-                                  [--skip-on-off]
+                                  [--skip-on-off] [--skip-contention]
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import subprocess
+import sys
 import time
 from dataclasses import replace
 
@@ -45,6 +55,11 @@ from ashev.dp_kernel import BIG, LIMIT
 from ashev.runner import state_penalty_weights
 from ashev.table import build_table
 from ashev_std.thesis import thesis_spec
+
+
+def load() -> str:
+    one = os.getloadavg()[0]
+    return f"[load {one:.2f}" + (" (busy: above 0.3)]" if one > 0.3 else "]")
 
 
 def interpolate_numpy(J, lbx, lbJ, ubx, ubJ, x0, h, slice_of, x):
@@ -111,6 +126,7 @@ def main() -> None:
     parser.add_argument("--two-state-grid", default="201x51", help="bat.soc x cap.voltage points")
     parser.add_argument("--skip-two-state", action="store_true")
     parser.add_argument("--skip-on-off", action="store_true")
+    parser.add_argument("--skip-contention", action="store_true")
     args = parser.parse_args()
     if not args.skip_two_state:
         two_state(*(int(v) for v in args.two_state_grid.lower().split("x")))
@@ -131,6 +147,7 @@ def main() -> None:
 
     lines = []
     for label, variant in (("soc_dependent", None), ("nominal_voltage", "nominal")):
+        before = load()
         options = DPOptions(grid={"bat.soc": args.points}, variant=variant, terminal_weight=weights)
         start = time.perf_counter()
         problem = Problem(table, options)
@@ -142,7 +159,7 @@ def main() -> None:
               f"fuel {solution.cost:.3f} g, cost-to-go {solution.cost_to_go:.6f}, "
               f"final SOC {solution.states['bat.soc'][-1]:.5f}")
         if args.skip_baseline:
-            lines.append(f"dp_s={dp_s:.3f}")
+            lines.append(f"dp_s={dp_s:.3f} {before}")
             continue
         reference = Problem(table, options)
         base_solution, backward, forward = baseline_solve(reference, table)
@@ -151,16 +168,44 @@ def main() -> None:
         print(f"{label}: baseline backward {backward:.3f} s, forward {forward:.3f} s, "
               f"cost-to-go {base_solution.cost_to_go:.6f}")
         lines.append(f"dp_s={dp_s:.3f} baseline_s={baseline_s:.3f} ratio={baseline_s / dp_s:.1f} "
-                     f"same_optimum={'true' if same else 'false'}")
+                     f"same_optimum={'true' if same else 'false'} {before}")
     print(f"soc_dependent: {lines[0]}")
     print(lines[1])
     if not args.skip_on_off:
         on_off(args.points)
+    if not args.skip_contention:
+        contention(table, DPOptions(grid={"bat.soc": args.points}, variant="nominal", terminal_weight=weights))
+
+
+def contention(table, options: DPOptions, repeats: int = 3) -> None:
+    """The fastest of ``repeats`` solves, quiet and then beside one CPU-bound process."""
+    import numba
+
+    def fastest() -> float:
+        times = []
+        for _ in range(repeats):
+            start = time.perf_counter()
+            Problem(table, options).solve()
+            times.append(time.perf_counter() - start)
+        return min(times)
+
+    before = load()
+    quiet = fastest()
+    busy = subprocess.Popen([sys.executable, "-c", "while True: pass"])
+    try:
+        time.sleep(0.5)
+        beside = fastest()
+    finally:
+        busy.kill()
+        busy.wait()
+    print(f"contention: dp_s_quiet={quiet:.3f} dp_s_beside_busy_process={beside:.3f} ratio={beside / quiet:.2f} "
+          f"threads={numba.get_num_threads()} {before}")
 
 
 def on_off(points: int) -> None:
     """The DP with the engine's on/off state (a start burns fuel) against the same DP without it,
     on the same table (the powersplit with the car's engine: idle, drag, its start fuel) and grid."""
+    before = load()
     cycle = load_cycle("hwfet")
     figures = {}
     for label, start_fuel in (("without", 0.0), ("with", None)):
@@ -182,7 +227,7 @@ def on_off(points: int) -> None:
     (t0, c0, g0, _), (t1, c1, g1, n1) = figures["without"], figures["with"]
     print(f"on_off_state: grid={points} discrete_states without={g0} with={g1} dp_s_without={t0:.3f} "
           f"dp_s_with={t1:.3f} ratio={t1 / t0:.2f} objective_without={c0:.3f} objective_with={c1:.3f} "
-          f"starts_with={n1}")
+          f"starts_with={n1} {before}")
 
 
 def two_state(soc_points: int, voltage_points: int) -> None:
@@ -201,6 +246,7 @@ def two_state(soc_points: int, voltage_points: int) -> None:
     options = DPOptions(grid={"bat.soc": soc_points, "cap.voltage": voltage_points},
                         terminal_weight=state_penalty_weights(model))
     coarse = replace(options, grid={"bat.soc": 5, "cap.voltage": 3})
+    before = load()
     GridProblem(table, coarse, *dp_module.all_state_specs(table, coarse)).solve()  # compile
     start = time.perf_counter()
     problem = GridProblem(table, options, *dp_module.all_state_specs(table, options))
@@ -213,7 +259,7 @@ def two_state(soc_points: int, voltage_points: int) -> None:
           f"controls_per_step={controls.mean():.0f} prepare_s={prepare:.2f} backward_s={solution.backward_s:.2f} "
           f"forward_s={solution.forward_s:.2f} dp_s={dp_s:.2f} "
           f"ns_per_point_control={1e9 * solution.backward_s / pairs:.2f} status={solution.status} "
-          f"fuel_g={solution.cost:.3f}")
+          f"fuel_g={solution.cost:.3f} {before}")
 
 
 if __name__ == "__main__":

@@ -3,6 +3,10 @@ every stage of the thesis's plan (with ``--workers``), checked against the recor
 (``thesis_top20.json``: the same best design and at least 18 of the 20 best in common); with
 ``--stage1`` the thesis plan's first stage with 1 and 2 workers (its speed-up).
 
+``--cluster`` runs the quick plan twice on a ``dask scheduler`` with two plain ``dask worker``
+processes (``--nthreads 1``, nothing else set) on loopback, against the local pool with 2
+workers.
+
 ``--profile`` prints, for every stage run, where an evaluation's time went: in the worker (the
 assembly, the lookup table, the DP and the rest of the evaluation) and in the coordinator (the
 pattern searches' bookkeeping, the store, submitting tasks and unpacking their results), and
@@ -11,16 +15,20 @@ their evaluations' seconds). Each run starts from an empty store in a temporary 
 nothing is reused; the 1-minute load is printed before each run (a figure measured above 0.3
 is flagged).
 
-    python benchmarks/bench_screen.py [--full] [--stage1] [--profile] [--workers 2] [--keep DB]
+    python benchmarks/bench_screen.py [--full] [--stage1] [--cluster] [--profile] [--workers 2] [--keep DB]
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import json
 import os
 import shutil
+import signal
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -36,11 +44,46 @@ def load() -> str:
     return f"load {one:.2f}" + (" (busy: above 0.3)" if one > 0.3 else "")
 
 
-def timed(plan: Plan, workers: int, db: Path):
+@contextlib.contextmanager
+def loopback_cluster(folder: Path, workers: int = 2):
+    """A ``dask scheduler`` and ``workers`` plain ``dask worker`` processes on free loopback
+    ports; yields the scheduler's address."""
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_NUM_THREADS"}
+    file = folder / "scheduler.json"
+    quiet = {"env": env, "stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL, "start_new_session": True}
+    processes = [subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1",
+                                   "--port", "0", "--scheduler-file", str(file), "--no-dashboard"], **quiet)]
+    try:
+        while not file.exists():
+            if processes[0].poll() is not None:
+                raise SystemExit("dask scheduler did not start")
+            time.sleep(0.1)
+        address = json.loads(file.read_text())["address"]
+        for i in range(workers):
+            processes.append(subprocess.Popen(
+                [sys.executable, "-m", "distributed.cli.dask_worker", "--scheduler-file", str(file), "--nthreads", "1",
+                 "--no-dashboard", "--local-directory", str(folder / f"worker{i}")], **quiet))
+        from distributed import Client
+
+        with Client(address, timeout="30s") as client:
+            client.wait_for_workers(workers, timeout=60)
+        yield address
+    finally:
+        for process in reversed(processes):
+            if process.poll() is None:
+                os.killpg(process.pid, signal.SIGTERM)
+        for process in processes:
+            try:
+                process.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                os.killpg(process.pid, signal.SIGKILL)
+
+
+def timed(plan: Plan, workers: int, db: Path, scheduler=None):
     before = load()
     store = Store(db)
     start = time.perf_counter()
-    result = screen(plan, store, workers=workers)
+    result = screen(plan, store, workers=workers, scheduler=scheduler)
     wall = time.perf_counter() - start
     store.close()
     return wall, result, before
@@ -73,6 +116,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--full", action="store_true")
     parser.add_argument("--stage1", action="store_true")
+    parser.add_argument("--cluster", action="store_true")
     parser.add_argument("--profile", action="store_true")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--keep", help="copy the thesis plan's store here (with --full)")
@@ -86,6 +130,14 @@ def main() -> None:
               f"wall_2_workers_s={two:.1f} [{load_two}] speedup={one / two:.2f}")
         if args.profile:
             print_profile("quick, 2 workers", result_two)
+        if args.cluster:
+            with loopback_cluster(folder) as address:
+                runs = [timed(quick, 0, folder / f"quick_cluster_{i}.db", scheduler=address) for i in (1, 2)]
+            print("quick plan on a dask scheduler with 2 plain dask workers: " + " ".join(
+                f"wall_run{i}_s={wall:.1f} [{before}]" for i, (wall, _, before) in enumerate(runs, 1))
+                + f" local_pool_2_workers_s={two:.1f} ratio={max(w for w, _, _ in runs) / two:.2f}")
+            if args.profile:
+                print_profile("quick, dask (second run)", runs[1][1])
         if args.stage1:
             stage1 = first_stage(load_plan("thesis"))
             one, _, load_one = timed(stage1, 1, folder / "stage1_1.db")

@@ -76,3 +76,30 @@ def test_each_mode_has_its_own_drivers_and_the_mode_selects():
     assert np.allclose(out["ice.shaft.speed"], [77.0, 100.0])  # free when open, geared when engaged
     assert np.allclose(out["em.shaft.torque"], [100.0, 100.0 - 80.0])
     assert np.allclose(out["cl.a.torque"], [0.0, -40.0])
+
+
+def test_mixed_mode_evaluation_equals_each_mode_alone():
+    # The powersplit with the car's components has several moded components (engine fuelled or
+    # dragged, flow directions): one vectorised call over entries in random mode combinations
+    # equals, entry by entry, calls with every entry in the same combination; a mode index no
+    # mode has gives NaN.
+    model = ashev.assemble(ashev.load_topology("powersplit"))
+    assert len(model.mode_controls) >= 2
+    rng = np.random.default_rng(7)
+    size = 400
+    moded = [c for c in model.topology.instances.values() if c.modes]
+    values = {d: rng.uniform(-1.0, 1.0, size) * 100.0 for d in model.drivers if d not in model.mode_controls}
+    for component, control in zip(moded, model.mode_controls):
+        values[control] = rng.integers(0, len(component.modes), size).astype(float)
+    values[model.mode_controls[0]][:5] = len(moded[0].modes)  # outside every mode
+    mixed = model.evaluate(values)
+    solved = [v for v in model.variables if v not in model.drivers]
+    assert all(np.isnan(mixed[v][:5]).all() for v in solved)
+    checked = 0
+    for combo in {tuple(values[c][i] for c in model.mode_controls) for i in range(5, size)}:
+        rows = np.flatnonzero(np.all([values[c] == m for c, m in zip(model.mode_controls, combo)], axis=0))
+        alone = model.evaluate({d: np.asarray(v)[rows] for d, v in values.items()})
+        for v in solved:
+            np.testing.assert_array_equal(mixed[v][rows], alone[v])
+        checked += rows.size
+    assert checked == size - 5
