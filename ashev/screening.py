@@ -13,6 +13,7 @@ A topology whose table already misses entries is scored without running the DP.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import sys
 import time
@@ -340,6 +341,53 @@ class DaskExecutor:
     def close(self):
         if self.owned:
             self.client.close()
+
+
+@contextlib.contextmanager
+def loopback_cluster(folder: str | Path, workers: int = 2):
+    """A ``dask scheduler`` and ``workers`` plain ``dask worker`` processes (one thread each,
+    nothing else set, ``NUMBA_NUM_THREADS`` removed from their environment) on free loopback
+    ports, as a deployment would start them; yields the scheduler's address, and stops them
+    all on leaving. ``folder`` holds the scheduler file and the workers' directories. For
+    trying a cluster on one machine (the tests, ``benchmarks/bench_screen.py --cluster``)."""
+    import json
+    import signal
+    import subprocess
+
+    folder = Path(folder)
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_NUM_THREADS"}
+    file = folder / "scheduler.json"
+    quiet = {"env": env, "stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL, "start_new_session": True}
+    processes = [subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1",
+                                   "--port", "0", "--scheduler-file", str(file), "--no-dashboard"], **quiet)]
+    try:
+        deadline = time.monotonic() + 60.0
+        address = None
+        while address is None:
+            if processes[0].poll() is not None or time.monotonic() > deadline:
+                raise RuntimeError(f"dask scheduler did not start (exit status {processes[0].poll()})")
+            try:
+                address = json.loads(file.read_text())["address"]
+            except (OSError, ValueError, KeyError):  # not written yet, or half written
+                time.sleep(0.1)
+        for i in range(workers):
+            processes.append(subprocess.Popen(
+                [sys.executable, "-m", "distributed.cli.dask_worker", "--scheduler-file", str(file), "--nthreads", "1",
+                 "--no-dashboard", "--local-directory", str(folder / f"worker{i}")], **quiet))
+        from distributed import Client
+
+        with Client(address, timeout="30s") as client:
+            client.wait_for_workers(workers, timeout=60)
+        yield address
+    finally:
+        for process in reversed(processes):
+            if process.poll() is None:
+                os.killpg(process.pid, signal.SIGTERM)
+        for process in processes:
+            try:
+                process.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                os.killpg(process.pid, signal.SIGKILL)
 
 
 # -- the coordinator --------------------------------------------------------------------------

@@ -21,62 +21,23 @@ is flagged).
 from __future__ import annotations
 
 import argparse
-import contextlib
 import dataclasses
 import json
 import os
 import shutil
-import signal
-import subprocess
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 from record_thesis_ranking import REFERENCE, compare, ranking
 
-from ashev.screening import Plan, load_plan, screen
+from ashev.screening import Plan, load_plan, loopback_cluster, screen
 from ashev.store import Store
 
 
 def load() -> str:
     one = os.getloadavg()[0]
     return f"load {one:.2f}" + (" (busy: above 0.3)" if one > 0.3 else "")
-
-
-@contextlib.contextmanager
-def loopback_cluster(folder: Path, workers: int = 2):
-    """A ``dask scheduler`` and ``workers`` plain ``dask worker`` processes on free loopback
-    ports; yields the scheduler's address."""
-    env = {k: v for k, v in os.environ.items() if k != "NUMBA_NUM_THREADS"}
-    file = folder / "scheduler.json"
-    quiet = {"env": env, "stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL, "start_new_session": True}
-    processes = [subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1",
-                                   "--port", "0", "--scheduler-file", str(file), "--no-dashboard"], **quiet)]
-    try:
-        while not file.exists():
-            if processes[0].poll() is not None:
-                raise SystemExit("dask scheduler did not start")
-            time.sleep(0.1)
-        address = json.loads(file.read_text())["address"]
-        for i in range(workers):
-            processes.append(subprocess.Popen(
-                [sys.executable, "-m", "distributed.cli.dask_worker", "--scheduler-file", str(file), "--nthreads", "1",
-                 "--no-dashboard", "--local-directory", str(folder / f"worker{i}")], **quiet))
-        from distributed import Client
-
-        with Client(address, timeout="30s") as client:
-            client.wait_for_workers(workers, timeout=60)
-        yield address
-    finally:
-        for process in reversed(processes):
-            if process.poll() is None:
-                os.killpg(process.pid, signal.SIGTERM)
-        for process in processes:
-            try:
-                process.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                os.killpg(process.pid, signal.SIGKILL)
 
 
 def timed(plan: Plan, workers: int, db: Path, scheduler=None):

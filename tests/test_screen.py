@@ -179,52 +179,18 @@ def test_dask_gives_the_same_results_as_the_local_pool(tmp_path):
     remote.close()
 
 
-def _wait_for(path, process, what, timeout=60.0):
-    deadline = time.monotonic() + timeout
-    while not path.exists():
-        assert process.poll() is None, f"{what} exited with {process.returncode}"
-        assert time.monotonic() < deadline, f"{what} wrote no {path.name} in {timeout:.0f} s"
-        time.sleep(0.1)
-
-
 def test_the_quick_plan_on_plain_dask_workers_matches_the_local_pool(tmp_path):
     """A real cluster on loopback: ``dask scheduler`` and two ``dask worker`` processes, on
     free ports, started with no threading settings (NUMBA_NUM_THREADS removed from their
     environment); ``ashev screen --scheduler`` gives the local pool's results, and every
     evaluation ran its DP on one compute thread (the task sets it, not the deployment)."""
     pytest.importorskip("distributed")
-    env = {k: v for k, v in os.environ.items() if k != "NUMBA_NUM_THREADS"}
-    file = tmp_path / "scheduler.json"
-    common = ["--no-dashboard"]
-    processes = [subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1",
-                                   "--port", "0", "--scheduler-file", str(file), *common], env=env,
-                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)]
-    try:
-        _wait_for(file, processes[0], "dask scheduler")
-        import json
+    from ashev.screening import loopback_cluster
 
-        address = json.loads(file.read_text())["address"]
-        for i in range(2):
-            processes.append(subprocess.Popen(
-                [sys.executable, "-m", "distributed.cli.dask_worker", "--scheduler-file", str(file), "--nthreads", "1",
-                 "--local-directory", str(tmp_path / f"worker{i}"), *common], env=env, stdout=subprocess.DEVNULL,
-                stderr=subprocess.DEVNULL, start_new_session=True))
-        from distributed import Client
-
-        with Client(address, timeout="30s") as client:
-            client.wait_for_workers(2, timeout=60)
-        local, remote = tmp_path / "local.db", tmp_path / "cluster.db"
-        assert main(["screen", "quick", "--db", str(local), "--workers", "2"]) == 0
+    local, remote = tmp_path / "local.db", tmp_path / "cluster.db"
+    assert main(["screen", "quick", "--db", str(local), "--workers", "2"]) == 0
+    with loopback_cluster(tmp_path, workers=2) as address:
         assert main(["screen", "quick", "--db", str(remote), "--scheduler", address]) == 0
-    finally:
-        for process in reversed(processes):
-            if process.poll() is None:
-                os.killpg(process.pid, signal.SIGTERM)
-        for process in processes:
-            try:
-                process.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                os.killpg(process.pid, signal.SIGKILL)
     strip = lambda rows: sorted((r["genome"], r["stage"], r["status"], round(r["score"], 9),
                                  tuple(sorted(r["scales"].items())), r["passed"]) for r in rows)
     a, b = Store(local), Store(remote)
