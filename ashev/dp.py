@@ -233,9 +233,18 @@ class Problem:
             dp_kernel.backward_step(*args, 0, J_out.shape[1])
 
     def _next_rows(self, step: Step) -> np.ndarray:
-        """Next states, controls by row (a transition that returns a transposed view costs no
-        copy here)."""
-        return np.ascontiguousarray(self.next_continuous(step, self.grid).T)
+        """Next states on the grid, controls by row, contiguous and writable: always the one
+        array type the kernels were compiled for (a read-only view, from a broadcast, would
+        compile each of them again on a first run). A transition that returns the transposed
+        table costs no copy here."""
+        m, n = step.combos.size, self.grid.size
+        if self.cont is None:
+            return np.zeros((m, n))
+        inputs = [a[None, :] for a in step.inputs]
+        nxt = np.asarray(self.cont.transition(self.grid[:, None], self.dt, *inputs), dtype=float)
+        if nxt.shape != (n, m):
+            nxt = np.broadcast_to(nxt, (n, m))
+        return np.require(nxt.T, requirements=["C", "W"])
 
     def _backward_factorised(self, J_next, bounds_next, step, split, J_out, chunks) -> None:
         """See :func:`factorise`: one pass per next discrete state over the controls leading

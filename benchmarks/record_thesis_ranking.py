@@ -1,8 +1,9 @@
 """Record the thesis plan's final ranking (its last stage's 20 best designs) from a screened
 store, as the reference ``bench_screen.py --full`` compares a faster screen against.
 
-``thesis_top20.json`` was written from a screen at the commit before the throughput work
-(issue 17), with the plan's grids as they stand, by:
+``thesis_top20.json`` was written from a screen at commit 0475ff9 (issue 17's starting point:
+cab4789 with the profile's timing records only, which change no evaluation), with the plan's
+grids as they stand, on 2 workers: 15,771 evaluations, 3,285 s on this 2-core machine; by
 
     ashev screen thesis --db thesis.db --workers 2
     python benchmarks/record_thesis_ranking.py thesis.db --commit REV --wall-s SECONDS
