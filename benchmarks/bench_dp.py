@@ -39,13 +39,13 @@ Every figure line ends with the 1-minute load before it was measured, flagged ab
 from __future__ import annotations
 
 import argparse
-import os
 import subprocess
 import sys
 import time
 from dataclasses import replace
 
 import numpy as np
+from machine_load import load
 
 import ashev
 from ashev import dp as dp_module
@@ -55,11 +55,6 @@ from ashev.dp_kernel import BIG, LIMIT
 from ashev.runner import state_penalty_weights
 from ashev.table import build_table
 from ashev_std.thesis import thesis_spec
-
-
-def load() -> str:
-    one = os.getloadavg()[0]
-    return f"[load {one:.2f}" + (" (busy: above 0.3)]" if one > 0.3 else "]")
 
 
 def interpolate_numpy(J, lbx, lbJ, ubx, ubJ, x0, h, slice_of, x):
@@ -147,7 +142,7 @@ def main() -> None:
 
     lines = []
     for label, variant in (("soc_dependent", None), ("nominal_voltage", "nominal")):
-        before = load()
+        before = f"[{load()}]"
         options = DPOptions(grid={"bat.soc": args.points}, variant=variant, terminal_weight=weights)
         start = time.perf_counter()
         problem = Problem(table, options)
@@ -189,7 +184,7 @@ def contention(table, options: DPOptions, repeats: int = 3) -> None:
             times.append(time.perf_counter() - start)
         return min(times)
 
-    before = load()
+    before = f"[{load()}]"
     quiet = fastest()
     busy = subprocess.Popen([sys.executable, "-c", "while True: pass"])
     try:
@@ -205,7 +200,7 @@ def contention(table, options: DPOptions, repeats: int = 3) -> None:
 def on_off(points: int) -> None:
     """The DP with the engine's on/off state (a start burns fuel) against the same DP without it,
     on the same table (the powersplit with the car's engine: idle, drag, its start fuel) and grid."""
-    before = load()
+    before = f"[{load()}]"
     cycle = load_cycle("hwfet")
     figures = {}
     for label, start_fuel in (("without", 0.0), ("with", None)):
@@ -246,7 +241,7 @@ def two_state(soc_points: int, voltage_points: int) -> None:
     options = DPOptions(grid={"bat.soc": soc_points, "cap.voltage": voltage_points},
                         terminal_weight=state_penalty_weights(model))
     coarse = replace(options, grid={"bat.soc": 5, "cap.voltage": 3})
-    before = load()
+    before = f"[{load()}]"
     GridProblem(table, coarse, *dp_module.all_state_specs(table, coarse)).solve()  # compile
     start = time.perf_counter()
     problem = GridProblem(table, options, *dp_module.all_state_specs(table, options))

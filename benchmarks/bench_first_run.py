@@ -24,6 +24,8 @@ import sys
 import tempfile
 import time
 
+from machine_load import load
+
 COMMAND = ["-m", "ashev", "run", "topologies/powersplit.yaml", "--cycle", "hwfet"]  # the README's usage line
 
 
@@ -31,11 +33,6 @@ def timed(env: dict) -> float:
     start = time.perf_counter()
     subprocess.run([sys.executable, *COMMAND], env=env, check=True, stdout=subprocess.DEVNULL)
     return time.perf_counter() - start
-
-
-def load() -> str:
-    one = os.getloadavg()[0]
-    return f"load {one:.2f}" + (" (busy: above 0.3)" if one > 0.3 else "")
 
 
 BREAKDOWN = r"""

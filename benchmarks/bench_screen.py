@@ -23,21 +23,16 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
-import os
 import shutil
 import tempfile
 import time
 from pathlib import Path
 
+from machine_load import load
 from record_thesis_ranking import REFERENCE, compare, ranking
 
 from ashev.screening import Plan, load_plan, loopback_cluster, screen
 from ashev.store import Store
-
-
-def load() -> str:
-    one = os.getloadavg()[0]
-    return f"load {one:.2f}" + (" (busy: above 0.3)" if one > 0.3 else "")
 
 
 def timed(plan: Plan, workers: int, db: Path, scheduler=None):
@@ -48,6 +43,16 @@ def timed(plan: Plan, workers: int, db: Path, scheduler=None):
     wall = time.perf_counter() - start
     store.close()
     return wall, result, before
+
+
+def speedup(label: str, plan: Plan, prefix: Path, digits: int):
+    """``plan`` on 1 and then 2 local workers; prints both walls and their ratio, and gives the
+    2-worker wall and result."""
+    one, result_one, load_one = timed(plan, 1, prefix.with_name(f"{prefix.name}_1.db"))
+    two, result_two, load_two = timed(plan, 2, prefix.with_name(f"{prefix.name}_2.db"))
+    print(f"{label}: evaluations={result_one.evaluated} wall_1_worker_s={one:.{digits}f} [{load_one}] "
+          f"wall_2_workers_s={two:.{digits}f} [{load_two}] speedup={one / two:.2f}")
+    return two, result_two
 
 
 def first_stage(plan: Plan) -> Plan:
@@ -85,10 +90,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         quick = load_plan("quick")
-        one, result, load_one = timed(quick, 1, folder / "quick_1.db")
-        two, result_two, load_two = timed(quick, 2, folder / "quick_2.db")
-        print(f"quick plan: evaluations={result.evaluated} wall_1_worker_s={one:.1f} [{load_one}] "
-              f"wall_2_workers_s={two:.1f} [{load_two}] speedup={one / two:.2f}")
+        two, result_two = speedup("quick plan", quick, folder / "quick", digits=1)
         if args.profile:
             print_profile("quick, 2 workers", result_two)
         if args.cluster:
@@ -100,11 +102,7 @@ def main() -> None:
             if args.profile:
                 print_profile("quick, dask (second run)", runs[1][1])
         if args.stage1:
-            stage1 = first_stage(load_plan("thesis"))
-            one, _, load_one = timed(stage1, 1, folder / "stage1_1.db")
-            two, result, load_two = timed(stage1, 2, folder / "stage1_2.db")
-            print(f"thesis plan stage 1: evaluations={result.evaluated} wall_1_worker_s={one:.0f} [{load_one}] "
-                  f"wall_2_workers_s={two:.0f} [{load_two}] speedup={one / two:.2f}")
+            _, result = speedup("thesis plan stage 1", first_stage(load_plan("thesis")), folder / "stage1", digits=0)
             if args.profile:
                 print_profile("thesis stage 1, 2 workers", result)
         if args.full:
