@@ -20,11 +20,10 @@ from __future__ import annotations
 
 import time
 
-import numba
 import numpy as np
 
 from . import dp_kernel
-from .dp_grid import PARALLEL_RUN_WORK, PARALLEL_STEP_WORK, GridProblem
+from .dp_grid import PARALLEL_STEP_WORK, GridProblem, parallel_chunks
 from .dp_problem import (  # noqa: F401  (the programme's shared parts, importable from here too)
     DiscreteSpace, DPOptions, DPSolution, StateSpec, Step, _inputs, all_state_specs, change_cost_steps, change_costs,
     change_matrix, factorise, factorised_backward, next_discrete, prepare_steps, state_specs,
@@ -193,8 +192,7 @@ class Problem:
             from tqdm import tqdm
 
             iterator = tqdm(iterator, total=T, desc="dynamic programme", delay=1.0, leave=False)
-        work = G * n * sum(step.cost.size for step in self.steps)
-        chunks = min(max(1, n // 256), 2 * numba.get_num_threads()) if work >= PARALLEL_RUN_WORK else 1
+        chunks = parallel_chunks(self.steps, G, n)
         for t in iterator:
             step = self.steps[t]
             nd = next_states[t] = self.next_discrete(step)

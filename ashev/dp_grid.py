@@ -191,10 +191,17 @@ def backward_step_parallel(J_next, index, weight, n, strides, cost, next_discret
                       (c + 1) * N // chunks)
 
 
-def backward(J_next, index, weight, n, strides, cost, next_discrete, change, J_out, parallel=True) -> None:
-    """One backward step, on numba's threads where the programme is long and the step large enough
-    to pay for them (``parallel``; see ``PARALLEL_RUN_WORK``)."""
-    chunks = min(max(1, J_out.shape[1] // 256), 2 * numba.get_num_threads()) if parallel else 1
+def parallel_chunks(steps, discrete_states: int, points: int) -> int:
+    """Blocks of grid points each backward step of a programme is split into on numba's threads:
+    1 (serial) unless the programme is long (``PARALLEL_RUN_WORK``), else two per thread at
+    most, each of at least 256 points."""
+    work = discrete_states * points * sum(step.cost.size for step in steps)
+    return min(max(1, points // 256), 2 * numba.get_num_threads()) if work >= PARALLEL_RUN_WORK else 1
+
+
+def backward(J_next, index, weight, n, strides, cost, next_discrete, change, J_out, chunks=1) -> None:
+    """One backward step, in ``chunks`` blocks on numba's threads (:func:`parallel_chunks`)
+    where the step is large enough to pay for them."""
     if chunks > 1 and J_out.size * cost.size >= PARALLEL_STEP_WORK:
         backward_step_parallel(J_next, index, weight, n, strides, cost, next_discrete, change, J_out, chunks)
     else:
@@ -298,16 +305,16 @@ class GridProblem:
             from tqdm import tqdm
 
             iterator = tqdm(iterator, total=T, desc="dynamic programme", delay=1.0, leave=False)
-        parallel = G * N * sum(step.cost.size for step in self.steps) >= PARALLEL_RUN_WORK
+        chunks = parallel_chunks(self.steps, G, N)
         for t in iterator:
             step = self.steps[t]
             index, weight = self.positions(self.next_states(step, self.grids))
             nd = self.next_discrete(step)
             split = factorise(nd) if G > 1 else None
             if split is None:
-                backward(J[t + 1], index, weight, self.n, self.strides, step.cost, nd, self.change, J[t], parallel)
+                backward(J[t + 1], index, weight, self.n, self.strides, step.cost, nd, self.change, J[t], chunks)
             else:
-                self._backward_factorised(J[t + 1], index, weight, step.cost, split, J[t], parallel)
+                self._backward_factorised(J[t + 1], index, weight, step.cost, split, J[t], chunks)
         backward_s = time.perf_counter() - start
         start = time.perf_counter()
         solution = self.forward(J, free_end)
@@ -315,7 +322,7 @@ class GridProblem:
         solution.forward_s = time.perf_counter() - start
         return solution
 
-    def _backward_factorised(self, J_next, index, weight, cost, split, J_out, parallel) -> None:
+    def _backward_factorised(self, J_next, index, weight, cost, split, J_out, chunks) -> None:
         """As :meth:`ashev.dp.Problem._backward_factorised`: each control once, for the discrete
         state it leads to, then the cheapest allowed move from every present state."""
         no_change = np.zeros((1, J_out.shape[0]))
@@ -324,7 +331,7 @@ class GridProblem:
             row = np.empty((1, J_out.shape[1]))
             backward(J_next, np.ascontiguousarray(index[:, :, chosen]), np.ascontiguousarray(weight[:, :, chosen]),
                      self.n, self.strides, np.ascontiguousarray(cost[chosen]),
-                     np.full((1, chosen.size), g2, dtype=np.int64), no_change, row, parallel)
+                     np.full((1, chosen.size), g2, dtype=np.int64), no_change, row, chunks)
             return row[0]
 
         factorised_backward(split, self.change, J_out, best_over)

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 import types
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Mapping
@@ -239,11 +238,13 @@ class Model:
         size = int(np.prod(shape))
         code = np.zeros(size, dtype=np.int64)
         outside = np.zeros(size, dtype=bool)  # a mode index no mode has: NaN, as no combination
+        strides = []  # a combination's code: the sum of its modes' indices times these
         stride = 1
         for component, control in zip(moded, self.mode_controls):
             mode = np.broadcast_to(arrays[control], shape).ravel().astype(np.int64)
             outside |= (mode < 0) | (mode >= len(component.modes))
             code += mode * stride
+            strides.append(stride)
             stride *= len(component.modes)
         code[outside] = stride
         order = np.argsort(code.astype(np.int16 if stride < 2 ** 15 else np.int64), kind="stable")
@@ -251,8 +252,7 @@ class Model:
         flat = {d: np.broadcast_to(a, shape).ravel() for d, a in arrays.items()}
         result = {name: np.full(size, np.nan) for name in self.variables}
         for combo, solution in self.solutions.items():
-            c = sum(component.modes.index(mode_name) * math.prod(len(m.modes) for m in moded[:j])
-                    for j, (component, mode_name) in enumerate(zip(moded, combo)))
+            c = sum(component.modes.index(mode_name) * k for component, mode_name, k in zip(moded, combo, strides))
             entries = order[starts[c]:starts[c + 1]]
             if entries.size == 0 or solution.status != OK:
                 continue

@@ -186,24 +186,14 @@ def _init_worker() -> None:
     numba.set_num_threads(1)
 
 
-def one_compute_thread() -> None:
-    """One numba thread for the task running in this thread. numba's thread count is per
-    calling thread, so a Dask worker's executor thread sets it here, before the task's DP:
-    the cluster's workers (``--nworkers`` x ``--nthreads``), not numba, then use the cores,
-    and a deployment need set nothing. Measured on the quick plan with two plain ``dask
-    worker`` processes on 2 cores: 45 s and 194 s with numba's default threads, against 4.6 s
-    with ``NUMBA_NUM_THREADS=1`` exported by hand."""
-    import numba
-
-    if numba.get_num_threads() != 1:
-        numba.set_num_threads(1)
-
-
 def evaluate_on_cluster(task: dict[str, Any]) -> dict[str, Any]:
-    """:func:`evaluate_point` as a Dask worker runs it: with one compute thread, and no
-    compile-ahead helper (the worker's cores are the cluster's)."""
-    os.environ["ASHEV_COMPILE_AHEAD"] = "0"
-    one_compute_thread()
+    """:func:`evaluate_point` as a Dask worker runs it, with the local pool's worker settings
+    (:func:`_init_worker`) applied by the task itself: numba counts threads per calling
+    thread, so the worker's executor thread sets its one thread before the DP, and a
+    deployment need set nothing. Measured on the quick plan with two plain ``dask worker``
+    processes on 2 cores: 45 s and 194 s with numba's default threads, against 4.6 s with
+    ``NUMBA_NUM_THREADS=1`` exported by hand."""
+    _init_worker()
     return evaluate_point(task)
 
 
