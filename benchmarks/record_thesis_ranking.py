@@ -15,8 +15,10 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
+from ashev.errors import InputError
 from ashev.store import Store
 
 REFERENCE = Path(__file__).with_name("thesis_top20.json")
@@ -26,7 +28,11 @@ TOP = 20
 def ranking(db: str | Path, plan: str = "thesis") -> tuple[str, list[dict], dict]:
     """The last stage of ``plan`` in ``db``, ranked as ``ashev results`` ranks it (score, then
     genome), with the plan's stored stages."""
-    store = Store(db, create=False, field="DB")
+    try:
+        store = Store(db, create=False, field="DB")
+    except InputError as exc:  # one line, exit status 2, as the CLI answers a bad store
+        print(f"error: {exc}", file=sys.stderr)
+        raise SystemExit(2) from None
     try:
         record = store.get_plan(plan)
         rows = store.stage_rows(plan)

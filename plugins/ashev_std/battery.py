@@ -23,7 +23,6 @@ parallel), so power limits scale by ``S`` and the voltages stay.
 
 from __future__ import annotations
 
-
 import numpy as np
 from pydantic import Field, model_validator
 
