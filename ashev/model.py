@@ -81,6 +81,30 @@ class ModeSolution:
         return types.FunctionType(self._function.__code__, namespace, self._function.__name__)
 
 
+class _Gathered(dict):
+    """Variables on a subset of entries: those given, and any driver, gathered from its
+    broadcast array on first use (a mode that does not use a driver passes it through)."""
+
+    def __init__(self, arrays, shape, entries, given=(), flat=None):
+        super().__init__(given)
+        self._arrays, self._shape, self._entries = arrays, shape, entries
+        self._flat = {} if flat is None else flat  # driver -> its broadcast values, flat; shared by the groups
+
+    def has(self, name: str) -> bool:
+        return name in self or name in self._arrays
+
+    def __missing__(self, name):
+        array = self._arrays[name]  # KeyError: not a variable of the model
+        if self._entries is None:  # every entry, in the drivers' broadcast shape
+            value = np.broadcast_to(array, self._shape)
+        else:
+            if name not in self._flat:
+                self._flat[name] = np.broadcast_to(array, self._shape).reshape(-1)
+            value = self._flat[name][self._entries]
+        self[name] = value
+        return value
+
+
 def _unbound(name: str):
     def missing(*args):
         raise RuntimeError(f"output map {name} is not bound to a component")
@@ -220,6 +244,35 @@ class Model:
         >>> float(out["gen.shaft.torque"])  # -5/18 of the engine torque
         -0.2777777777777778
         """
+        shape, groups = self.evaluate_groups(values, parameters)
+        result: dict[str, np.ndarray] = {}
+        for entries, part in groups:
+            if entries is None:  # no modes: the one solution covers every entry
+                return {name: part[name] for name in (*part, *self.drivers)}
+            if not result:
+                result = {name: np.full(int(np.prod(shape)), np.nan) for name in self.variables}
+            for name in self.variables:
+                if part.has(name):
+                    result[name][entries] = part[name]
+        if not result:  # no entry is in a mode combination with a solution
+            result = {name: np.full(int(np.prod(shape)), np.nan) for name in self.variables}
+        result = {name: value.reshape(shape) for name, value in result.items()}
+        for m in self.mode_controls:
+            result[m] = np.broadcast_to(np.asarray(values[m], dtype=float), shape).copy()
+        return result
+
+    def evaluate_groups(self, values: Mapping[str, Any], parameters: Mapping[str, float] | None = None):
+        """The variables of :meth:`evaluate`, one mode combination at a time.
+
+        Returns ``(shape, groups)``: the drivers' broadcast shape, and an iterator of
+        ``(entries, part)``, where ``entries`` are the flat indices (into ``shape``) of the
+        entries in one combination and ``part`` maps every variable to its values there
+        (``entries`` is ``None``, and ``part`` of ``shape``, where the model has no modes).
+        Entries whose combination has no solution are in no group.
+
+        A caller that reduces each part (the lookup table keeps a few results of some hundred
+        variables) never fills an array per variable of the whole shape.
+        """
         if self.status != OK:
             raise ValueError(f"model of {self.topology.name!r} has status {self.status}")
         missing = [d for d in self.drivers if d not in values]
@@ -228,8 +281,12 @@ class Model:
         params = {**self.parameters, **(parameters or {})}
         arrays = {d: np.asarray(values[d], dtype=float) for d in self.drivers}
         shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
+        return shape, self._groups(arrays, params, shape)
+
+    def _groups(self, arrays, params, shape):
         if not self.mode_controls:
-            return self._evaluate_combo((), arrays, params, shape)
+            yield None, _Gathered(arrays, shape, None, self._evaluate_combo((), arrays, params, shape))
+            return
         # Each entry's mode combination as one code; the entries sorted by it (a stable sort of
         # small integers is a radix sort), so that each combination's entries are one slice of
         # the order: one gather per driver and one scatter per variable in all, where a mask
@@ -249,22 +306,16 @@ class Model:
         code[outside] = stride
         order = np.argsort(code.astype(np.int16 if stride < 2 ** 15 else np.int64), kind="stable")
         starts = np.searchsorted(code[order], np.arange(stride + 1))
-        flat = {d: np.broadcast_to(a, shape).ravel() for d, a in arrays.items()}
-        result = {name: np.full(size, np.nan) for name in self.variables}
+        flat: dict[str, np.ndarray] = {}
         for combo, solution in self.solutions.items():
             c = sum(component.modes.index(mode_name) * k for component, mode_name, k in zip(moded, combo, strides))
             entries = order[starts[c]:starts[c + 1]]
             if entries.size == 0 or solution.status != OK:
                 continue
-            subset = {d: a[entries] for d, a in flat.items()}
-            part = self._evaluate_combo(combo, subset, params, (entries.size,))
-            for name, value in part.items():
-                if name in result:
-                    result[name][entries] = value
-        result = {name: value.reshape(shape) for name, value in result.items()}
-        for m in self.mode_controls:
-            result[m] = np.broadcast_to(arrays[m], shape).copy()
-        return result
+            subset = _Gathered(arrays, shape, entries, flat=flat)
+            used = {dotted_name(d): subset[dotted_name(d)] for d in solution.drivers}
+            yield entries, _Gathered(arrays, shape, entries, self._evaluate_combo(combo, used, params, (entries.size,)),
+                                     flat=flat)
 
     def _evaluate_combo(self, combo, arrays, params, shape) -> dict[str, np.ndarray]:
         solution = self.solutions[combo]
@@ -276,9 +327,6 @@ class Model:
         result = {dotted_name(d): np.broadcast_to(arrays[dotted_name(d)], shape) for d in solution.drivers}
         for var, value in zip(solution.unknowns, values):
             result[dotted_name(var)] = np.broadcast_to(np.asarray(value, dtype=float), shape)
-        # Drivers of other modes that this mode does not use are passed through unchanged.
-        for name, array in arrays.items():
-            result.setdefault(name, np.broadcast_to(array, shape))
         return result
 
     def __repr__(self) -> str:

@@ -37,8 +37,8 @@ from .cycles import Cycle, load_cycle
 from .component import InputModel
 from .errors import InputError
 from .model import OK, Model
-from .table import (LookupTable, build_table, check_memory, control_specs_on, exogenous_values,
-                    grid_settings, table_width, topology_grid_settings)
+from .table import (FeasibilityHint, LookupTable, build_table, check_memory, control_specs_on, exogenous_values,
+                    grid_settings, missing_steps, table_width, topology_grid_settings)
 from .topology import Topology, load_topology
 from .yamlio import read_text, validated, validation_error
 
@@ -393,6 +393,7 @@ def run(
     fail_value: float = FAIL_VALUE,
     skip_unknown: bool = False,
     points: Mapping[str, int] | None = None,
+    hint: FeasibilityHint | None = None,
 ) -> RunResult:
     """Optimal energy management of a topology over a cycle (or a replayed control sequence).
 
@@ -423,6 +424,10 @@ def run(
     points
         Control grid points over the topology's own, e.g. ``{"ice.shaft.torque": 41}``
         (``--points``).
+    hint
+        Feasible controls of earlier runs of this topology at other scale factors, on the same
+        cycle and grids (a sizing search's): a run that misses steps is then found without the
+        whole lookup table, and reports no table and no diagnosis. The result is the same.
 
     Returns
     -------
@@ -463,7 +468,17 @@ def run(
 
     if controls is None:
         dp_kernel.compile_ahead(topology.instances.values())  # a first run compiles beside the table
-    table = build_table(model, cyc, grids)
+    if hint is not None and controls is None:
+        missed = missing_steps(model, cyc, grids, hint)
+        if missed is not None:
+            timings["table"] = time.perf_counter() - t
+            return RunResult(
+                **base, status=MISSING_ENTRIES, score=missing_score(missed.size, cyc.steps, fail_value),
+                timing_s=time.perf_counter() - start, timings=timings, model=model,
+                missed_steps=[int(s) for s in missed],
+                message=f"no feasible control at {missed.size} of {cyc.steps} steps: {_ranges(missed)}",
+            )
+    table = build_table(model, cyc, grids, hint=hint)
     timings["table"] = time.perf_counter() - t
 
     if controls is not None:

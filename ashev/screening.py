@@ -14,9 +14,11 @@ A topology whose table already misses entries is scored without running the DP.
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 import sys
 import time
+from collections import OrderedDict
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -255,6 +257,25 @@ def stage_settings(plan: str, record: dict | None, stage: str):
                                                       prefix=f"stages.{stage}")
 
 
+_HINTS: "OrderedDict[str, Any]" = OrderedDict()  # this process's feasibility hints, by task less its scales
+HINTS_KEPT = 256  # topologies whose hints a worker keeps (a few kB each)
+
+
+def _feasibility_hint(task: dict[str, Any]):
+    """The hint this worker has for the task's topology, cycle and grids at other scales: the
+    feasible controls of its earlier evaluations (it speeds up, and changes no result)."""
+    from .table import FeasibilityHint
+
+    key = json.dumps({k: v for k, v in task.items() if k not in ("scales", "label")}, sort_keys=True, default=str)
+    if key in _HINTS:
+        _HINTS.move_to_end(key)
+    else:
+        _HINTS[key] = FeasibilityHint()
+        while len(_HINTS) > HINTS_KEPT:
+            _HINTS.popitem(last=False)
+    return _HINTS[key]
+
+
 def evaluate_point(task: dict[str, Any]) -> dict[str, Any]:
     """Size one topology at one point and score it: the unit of work of a screen."""
     import numba
@@ -262,7 +283,8 @@ def evaluate_point(task: dict[str, Any]) -> dict[str, Any]:
     from .runner import run
 
     start = time.perf_counter()
-    result = run(task_topology(task), task["cycle"], grid=task.get("grid") or None, skip_unknown=True)
+    result = run(task_topology(task), task["cycle"], grid=task.get("grid") or None, skip_unknown=True,
+                 hint=_feasibility_hint(task))
     return {
         "status": result.status,
         "score": float(result.score),

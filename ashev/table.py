@@ -295,19 +295,76 @@ def table_bytes(model: Model, steps: int, specs: Mapping[str, Control], width: i
     return steps * combinations * (1 + 8 * floats)
 
 
-def build_table(
-    model: Model,
-    cycle: Any,
-    grids: Mapping[str, GridSetting] | None = None,
-) -> LookupTable:
-    """Evaluate ``model`` over every step of ``cycle`` and every control combination."""
+def _reduce_block(model: Model, values, solved, limits, kept, failures) -> np.ndarray:
+    """Evaluate one block of steps and reduce each mode combination's entries, as they come,
+    to what the table keeps: feasibility (every variable finite, every limit met) and the
+    ``kept`` variables, written into their rows. No array per model variable of the whole
+    block is made: a model has some hundred variables and the table keeps a few."""
+    shape, groups = model.evaluate_groups(values)
+    drivers_ok = np.ones(shape, dtype=bool)
+    for name in model.drivers:
+        drivers_ok &= np.isfinite(values[name])
+    size = drivers_ok.size
+    feasible = np.zeros(size, dtype=bool)
+    flat = [np.full(size, np.nan) for _ in kept] if model.mode_controls else []
+    for entries, part in groups:
+        ok = drivers_ok if entries is None else drivers_ok.reshape(-1)[entries]
+        for name in solved:
+            ok = ok & np.isfinite(part[name]) if part.has(name) else np.zeros_like(ok)
+        for component, limit in limits:
+            passed = np.asarray(limit.margin(*(part[component.dotted(i)] for i in limit.inputs))) >= 0
+            failures[component.dotted(limit.name)] += int((ok & ~passed).sum())
+            ok = ok & passed
+        if entries is None:  # no modes: one group of the block's shape
+            for (rows, name, factor) in kept:
+                rows[...] = part[name] if factor is None else part[name] * factor
+            return np.broadcast_to(ok, shape)
+        feasible[entries] = ok
+        for target, (_, name, factor) in zip(flat, kept):
+            target[entries] = part[name] if factor is None else part[name] * factor
+    for target, (rows, _, _) in zip(flat, kept):
+        rows[...] = target.reshape(rows.shape)
+    return feasible.reshape(shape)
+
+
+@dataclass
+class _Setup:
+    """What a table, or a check of its feasibility alone, is evaluated from."""
+
+    exogenous: dict[str, np.ndarray]
+    specs: dict[str, Control]
+    controls: list[str]
+    combinations: np.ndarray
+    control_values: dict[str, np.ndarray]  # (1, C) when they do not depend on the step, else (steps, C)
+    limits: list
+    costs: list
+    states: list
+    solved: list[str]  # the variables that are not drivers
+
+    @property
+    def steps(self) -> int:
+        return len(next(iter(self.exogenous.values())))
+
+    def values(self, rows, columns=None) -> dict[str, np.ndarray]:
+        """Driver values of the block ``rows`` (steps) x every combination, or, with
+        ``columns``, of the entries ``(rows[k], columns[k])``."""
+        if columns is None:
+            values = {name: array[rows, None] for name, array in self.exogenous.items()}
+            for name, array in self.control_values.items():
+                values[name] = array if array.shape[0] == 1 else array[rows]
+            return values
+        values = {name: array[rows] for name, array in self.exogenous.items()}
+        for name, array in self.control_values.items():
+            values[name] = array[0, columns] if array.shape[0] == 1 else array[rows, columns]
+        return values
+
+
+def _setup(model: Model, cycle: Any, grids: Mapping[str, GridSetting] | None) -> _Setup:
     if model.status != OK:
         raise ValueError(f"model of {model.topology.name!r} has status {model.status}")
-    start = time.perf_counter()
-    grids = dict(grids or {})
     exogenous = exogenous_values(model, cycle)
     steps = len(next(iter(exogenous.values())))
-    specs = control_specs_on(model, grids)
+    specs = control_specs_on(model, dict(grids or {}))
     controls = list(model.controls)
     label = getattr(cycle, "source", None) or getattr(cycle, "name", None)
     of_cycle = f" of {label}" if label else ""
@@ -318,9 +375,6 @@ def build_table(
                  file=model.topology.source)
     axes = [specs[name].grid() for name in controls]
     combinations = table_combinations(model, specs)
-    n_comb = combinations.shape[0]
-
-    # Control values: (1, C) when they do not depend on the step, else (steps, C).
     control_values = {}
     for j, name in enumerate(controls):
         instance = name.split(".", 1)[0]
@@ -328,11 +382,32 @@ def build_table(
         u = axes[j][combinations[:, j]][None, :]
         value = np.asarray(specs[name].to_value(u, context), dtype=float)
         control_values[name] = np.atleast_2d(value)
-
     components = list(model.topology.instances.values())
-    limits = [(c, limit) for c in components for limit in c.limits()]
-    costs_spec = [(c, cost) for c in components for cost in c.costs()]
-    states = [(c, state) for c in components for state in c.states()]
+    drivers = set(model.drivers)
+    return _Setup(
+        exogenous=exogenous, specs=specs, controls=controls, combinations=combinations,
+        control_values=control_values,
+        limits=[(c, limit) for c in components for limit in c.limits()],
+        costs=[(c, cost) for c in components for cost in c.costs()],
+        states=[(c, state) for c in components for state in c.states()],
+        solved=[name for name in model.variables if name not in drivers],
+    )
+
+
+def build_table(
+    model: Model,
+    cycle: Any,
+    grids: Mapping[str, GridSetting] | None = None,
+    hint: "FeasibilityHint | None" = None,
+) -> LookupTable:
+    """Evaluate ``model`` over every step of ``cycle`` and every control combination
+    (``hint``: learns the table's feasible combinations, for :func:`missing_steps`)."""
+    start = time.perf_counter()
+    setup = _setup(model, cycle, grids)
+    exogenous, specs, controls = setup.exogenous, setup.specs, setup.controls
+    combinations, control_values = setup.combinations, setup.control_values
+    limits, costs_spec, states = setup.limits, setup.costs, setup.states
+    steps, n_comb = setup.steps, combinations.shape[0]
 
     feasible = np.zeros((steps, n_comb), dtype=bool)
     costs = {c.dotted(cost.name): np.zeros((steps, n_comb)) for c, cost in costs_spec}
@@ -344,26 +419,15 @@ def build_table(
     block = max(1, BLOCK_ENTRIES // max(n_comb, 1))
     for lo in range(0, steps, block):
         hi = min(steps, lo + block)
-        values = {name: exogenous[name][lo:hi, None] for name in model.exogenous}
-        for name, array in control_values.items():
-            values[name] = array if array.shape[0] == 1 else array[lo:hi]
+        values = setup.values(slice(lo, hi))
+        # What the table keeps of the block: (its rows, the variable, a factor).
+        kept = [(costs[c.dotted(cost.name)][lo:hi], c.dotted(cost.rate), cycle.dt_s) for c, cost in costs_spec]
+        kept += [(state_inputs[c.dotted(state.name)][c.dotted(i)][lo:hi], c.dotted(i), None)
+                 for c, state in states for i in state.inputs]
         with np.errstate(all="ignore"):
-            out = model.evaluate(values)
-            ok = np.ones((hi - lo, n_comb), dtype=bool)
-            for name in model.variables:
-                ok &= np.isfinite(out[name])
-            for component, limit in limits:
-                margin = limit.margin(*(out[component.dotted(i)] for i in limit.inputs))
-                passed = np.asarray(margin) >= 0
-                failures[component.dotted(limit.name)] += int((ok & ~passed).sum())
-                ok &= passed
-        feasible[lo:hi] = ok
-        for component, cost in costs_spec:
-            costs[component.dotted(cost.name)][lo:hi] = out[component.dotted(cost.rate)] * cycle.dt_s
-        for component, state in states:
-            for i in state.inputs:
-                state_inputs[component.dotted(state.name)][component.dotted(i)][lo:hi] = \
-                    out[component.dotted(i)]
+            feasible[lo:hi] = _reduce_block(model, values, setup.solved, limits, kept, failures)
+    if hint is not None:
+        hint.learn(feasible)
 
     return LookupTable(
         model=model,
@@ -380,3 +444,67 @@ def build_table(
         build_s=time.perf_counter() - start,
         limit_failures=failures,
     )
+
+
+class FeasibilityHint:
+    """Control combinations that were feasible at each step of an earlier table of the same
+    model structure, cycle and grids (a sizing search evaluates one topology at many scale
+    factors). :func:`missing_steps` tries them first: a step where one of them is still
+    feasible needs no other, so that a design that misses some steps is told apart from one
+    that misses none by evaluating the doubtful steps alone. A hint changes no result, only
+    how much is evaluated to reach it."""
+
+    PER_STEP = 4  # witnesses kept per step, spread over its feasible combinations
+
+    def __init__(self) -> None:
+        self.witnesses: np.ndarray | None = None  # (steps, PER_STEP) combination indices, -1: none
+
+    def learn(self, feasible: np.ndarray, rows: np.ndarray | None = None) -> None:
+        """Keep witnesses from a feasibility matrix (of the steps ``rows``, else of all)."""
+        if rows is None:
+            self.witnesses = np.full((feasible.shape[0], self.PER_STEP), -1, dtype=np.int64)
+            rows = np.arange(feasible.shape[0])
+        elif self.witnesses is None:
+            return
+        count = feasible.sum(axis=1)
+        rank = np.cumsum(feasible, axis=1) - 1  # the rank of each feasible entry in its row
+        for k in range(self.PER_STEP):  # the k-th witness: the feasible entry of rank k/(K-1) of the row's
+            want = (count - 1) * k // max(self.PER_STEP - 1, 1)
+            hit = feasible & (rank == want[:, None])
+            column = np.where(count > 0, hit.argmax(axis=1), -1)
+            self.witnesses[rows, k] = column
+
+    def usable(self, steps: int) -> bool:
+        return self.witnesses is not None and self.witnesses.shape[0] == steps
+
+
+def missing_steps(model: Model, cycle: Any, grids: Mapping[str, GridSetting] | None,
+                  hint: FeasibilityHint) -> np.ndarray | None:
+    """The steps at which no control combination is feasible, where there are any; ``None``
+    where every step has one (then the whole table is wanted, and :func:`build_table` makes
+    it). Exact: the hint's witnesses only decide which steps need every combination
+    evaluated."""
+    setup = _setup(model, cycle, grids)
+    steps, width = setup.steps, setup.combinations.shape[0]
+    if not hint.usable(steps) or hint.witnesses.max(initial=-1) >= width:
+        return None  # nothing to go by: the whole table decides
+    failures = {c.dotted(limit.name): 0 for c, limit in setup.limits}
+    rows, slot = np.nonzero(hint.witnesses >= 0)
+    with np.errstate(all="ignore"):
+        confirmed = np.zeros(steps, dtype=bool)
+        if rows.size:
+            ok = _reduce_block(model, setup.values(rows, hint.witnesses[rows, slot]), setup.solved, setup.limits,
+                               [], failures)
+            confirmed[rows[ok]] = True
+        doubtful = np.flatnonzero(~confirmed)
+        if doubtful.size == 0:
+            return None
+        feasible = np.zeros((doubtful.size, width), dtype=bool)
+        block = max(1, BLOCK_ENTRIES // max(width, 1))
+        for lo in range(0, doubtful.size, block):
+            part = doubtful[lo:lo + block]
+            feasible[lo:lo + block] = _reduce_block(model, setup.values(part), setup.solved, setup.limits, [],
+                                                    failures)
+    hint.learn(feasible, doubtful)
+    missed = doubtful[~feasible.any(axis=1)]
+    return missed if missed.size else None

@@ -225,3 +225,53 @@ def test_table_takes_the_cycle_run_takes_and_prints_yaml(capsys):
     assert main(["table", "series", "--points", "ice.shaft.torque=5"]) == 0
     coarse = yaml.safe_load(capsys.readouterr().out)
     assert coarse["control_grid"]["ice.shaft.torque"] == 5 and coarse["controls"] < report["controls"]
+
+
+# -- feasibility hints: a sizing search's earlier tables decide which steps to evaluate first ------
+def test_a_feasibility_hint_finds_the_same_missed_steps_and_scores():
+    """One hint carried through a search's scale factors, large to small and back: at each, the
+    steps it finds missing are the whole table's, and the run's status and score are the same
+    as without it. Small scales miss steps, so the early path is taken."""
+    from ashev.runner import run, topology_grid_settings
+    from ashev.table import FeasibilityHint, missing_steps
+
+    cycle = load_cycle("us06_segment")
+    hint = FeasibilityHint()
+    early = 0
+    for factor in (1.0, 0.6, 0.45, 0.8, 0.5, 1.2):
+        topology = ashev.load_topology("series")
+        for name in ("ice", "gen", "em"):
+            topology.instances[name].scale = factor
+        model = ashev.assemble(topology)
+        grids = topology_grid_settings(model)
+        full = build_table(model, cycle, grids)
+        found = missing_steps(model, cycle, grids, hint)
+        expected = full.infeasible_steps()
+        if found is None:
+            assert hint.witnesses is None or expected.size == 0
+        else:
+            early += 1
+            assert found.tolist() == expected.tolist()
+        with_hint = run(topology, cycle, grid={"bat.soc": 101}, hint=hint)
+        without = run(topology, cycle, grid={"bat.soc": 101})
+        assert (with_hint.status, with_hint.score, with_hint.missed_steps) == \
+            (without.status, without.score, without.missed_steps)
+    assert early >= 2  # the hint decided some designs without their whole table
+
+
+def test_a_stale_or_foreign_hint_changes_nothing():
+    """Witnesses that are all infeasible, or from a table of another width, still give the
+    exact missed steps (every step evaluated) or defer to the whole table."""
+    from ashev.runner import topology_grid_settings
+    from ashev.table import FeasibilityHint, missing_steps
+
+    model = ashev.assemble(ashev.load_topology("series"))
+    trace = Trace([0.0, 8.0, 16.0, 16.0, 12.0])
+    grids = topology_grid_settings(model)
+    table = build_table(model, trace, grids)
+    stale = FeasibilityHint()
+    stale.learn(~table.feasible)  # the infeasible entries as witnesses
+    assert missing_steps(model, trace, grids, stale).tolist() == table.infeasible_steps().tolist()
+    foreign = FeasibilityHint()
+    foreign.witnesses = np.full((trace.speed_m_per_s.size, FeasibilityHint.PER_STEP), table.n_combinations)
+    assert missing_steps(model, trace, grids, foreign) is None
