@@ -536,6 +536,7 @@ def size_command(topology, genome, space_ref, cycle_name, variables, bounds, tol
     """Size components by pattern search on the score of ashev run (Table 7.1)."""
     from .runner import requirement_lines, run
     from .sizing import SizingSpec, size
+    from .table import FeasibilityHint
     from .topology import requirements_with, topology_from_dict
 
     _finite_option(tolerance, "--tolerance")
@@ -564,9 +565,10 @@ def size_command(topology, genome, space_ref, cycle_name, variables, bounds, tol
         return topology_from_dict(data, source=base.source)
 
     checked = {}  # status and requirements of each evaluated design, to report the optimum's
+    hint = FeasibilityHint()  # one topology, cycle and grids at every point: see docs/screening.md
 
     def evaluate(scales):
-        result = run(design(scales), cycle_name, grid=grids)
+        result = run(design(scales), cycle_name, grid=grids, hint=hint)
         click.echo(f"  {', '.join(f'{k}={v:.3f}' for k, v in scales.items())}: {result.status} {result.score:.2f}",
                    err=True)
         checked[tuple(sorted(scales.items()))] = (result.status, result.requirements)

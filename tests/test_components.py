@@ -121,6 +121,30 @@ def test_motor_power_in_both_quadrants_costs_energy():
     assert generating - (-torque * speed) >= 0  # returns less than it receives
 
 
+@pytest.mark.parametrize("name, scale", [("motor_50kw", 1.0), ("motor_50kw", 0.6), ("generator_30kw", 1.7)])
+def test_compiled_electrical_power_equals_the_numpy_formula_to_the_bit(name, scale):
+    """The compiled kernel against ``mech / eta`` or ``mech * eta`` from ``efficiency`` (numpy),
+    over all four quadrants, beyond the envelope, at zero and NaN, on broadcast shapes, with
+    and without a loss scale (the Prius's machines have one)."""
+    rng = np.random.default_rng(7)
+    machines = [entry(name, scale=scale)]
+    prius = ashev.load_topology("prius_2022").instances
+    machines += [prius["em"], prius["gen"]]
+    assert any(m.map.loss_scale != 1.0 for m in machines)
+    for machine in machines:
+        peak = float(np.max(machine.map.envelope_torques)) * machine.scale
+        t = rng.uniform(-1.3 * peak, 1.3 * peak, 400)
+        w = rng.uniform(-machine.map.max_speed, machine.map.max_speed, 300)
+        t[:3], w[:3] = [0.0, np.nan, 5.0], [7.0, 1.0, np.nan]
+        for torque, speed in ((t[:300], w), (t[:, None], w[None, :]), (t[:1], w)):
+            mech = torque * speed
+            eta = machine.efficiency(torque, speed)
+            expected = np.where(mech > 0, mech / eta, mech * eta)
+            got = machine.electrical_power(torque, speed)
+            assert got.shape == expected.shape
+            assert np.array_equal(got, expected, equal_nan=True)
+
+
 def test_machine_scaling_keeps_efficiency_at_corresponding_points():
     small, big = entry("motor_50kw"), entry("motor_50kw", scale=2.0)
     t, w = np.array([50.0, -120.0, 300.0]), np.array([100.0, 250.0, -400.0])

@@ -29,6 +29,7 @@ from pydantic import ConfigDict, Field, model_validator
 
 from ashev import Component, ComponentParameters, Control, InputModel, Limit, Output, Port, hookimpl
 
+from . import machine_kernels as kernels
 from .tables import RPM, Curve, check_grid, fit_quality, poly44_eval, poly44_terms
 
 
@@ -156,11 +157,16 @@ class ElectricMachine(Component):
         return eta
 
     def electrical_power(self, torque, speed):
-        """Power drawn from the terminal [W]: positive motoring, negative generating."""
-        torque = np.asarray(torque, dtype=float)
-        mech = torque * np.asarray(speed, dtype=float)
-        eta = self.efficiency(torque, speed)
-        return np.where(mech > 0, mech / eta, mech * eta)
+        """Power drawn from the terminal [W]: positive motoring, negative generating (compiled:
+        ``machine_kernels``; the same values as ``mech / eta`` or ``mech * eta`` from
+        :meth:`efficiency`)."""
+        shape = np.broadcast_shapes(np.shape(torque), np.shape(speed))
+        out = np.empty(shape)
+        m = self.map
+        kernels.electrical_power(kernels.flat(torque, shape), kernels.flat(speed, shape), self.scale,
+                                 m.coefficients["motoring"], m.coefficients["generating"], m.torque_ref,
+                                 m.speed_ref, m.loss_scale, m.symmetric, out.reshape(-1))
+        return out
 
     def equations(self, mode=None):
         return [self.var("terminal.current") * self.var("terminal.voltage") + self.var("electrical_power")]
