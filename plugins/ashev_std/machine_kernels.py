@@ -47,5 +47,9 @@ def electrical_power(torque, speed, scale, motoring, generating, torque_ref, spe
 
 
 def flat(array: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
-    """``array`` broadcast to ``shape``, as a contiguous flat float array (the kernel's one type)."""
-    return np.ascontiguousarray(np.broadcast_to(np.asarray(array, dtype=float), shape)).reshape(-1)
+    """``array`` broadcast to ``shape``, as a contiguous, flat, read-only float array: always the
+    kernel's one argument type (a writable copy here and a read-only view there would compile
+    it twice on a first run)."""
+    values = np.ascontiguousarray(np.broadcast_to(np.asarray(array, dtype=float), shape)).reshape(-1).view()
+    values.flags.writeable = False
+    return values
