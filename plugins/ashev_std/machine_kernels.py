@@ -13,24 +13,6 @@ from numba import njit
 
 
 @njit(cache=True)
-def _poly44(c, x, y):
-    """``tables.poly44_eval`` at one point: the inner sums in powers of y, Horner in x, with the
-    coefficient of x**i * y**j at eq. 3.9's index (degree d = i + j: d(d+1)/2 + (d - i))."""
-    y2 = y * y
-    y3 = y2 * y
-    y4 = y2 * y2
-    result = c[10]  # x**4
-    inner = c[6] + c[11] * y  # x**3
-    result = inner + x * result
-    inner = c[3] + c[7] * y + c[12] * y2  # x**2
-    result = inner + x * result
-    inner = c[1] + c[4] * y + c[8] * y2 + c[13] * y3  # x**1
-    result = inner + x * result
-    inner = c[0] + c[2] * y + c[5] * y2 + c[9] * y3 + c[14] * y4  # x**0
-    return inner + x * result
-
-
-@njit(cache=True)
 def electrical_power(torque, speed, scale, motoring, generating, torque_ref, speed_ref, loss_scale, symmetric, out):
     """``ElectricMachine.electrical_power`` over flat arrays into ``out``: the base machine's
     efficiency at ``torque / scale``, by quadrant, then ``P / eta`` motoring, ``P * eta``
@@ -39,7 +21,16 @@ def electrical_power(torque, speed, scale, motoring, generating, torque_ref, spe
         t = torque[k] / scale
         w = speed[k]
         c = motoring if symmetric or t * w >= 0 else generating
-        eta = _poly44(c, abs(t) / torque_ref, abs(w) / speed_ref)
+        # tables.poly44_eval at one point: the inner sums in powers of y, Horner in x; the
+        # coefficient of x**i * y**j at eq. 3.9's index (d = i + j: d(d+1)/2 + d - i)
+        x, y = abs(t) / torque_ref, abs(w) / speed_ref
+        y2 = y * y
+        y3 = y2 * y
+        y4 = y2 * y2
+        eta = c[6] + c[11] * y + x * c[10]  # x**3 and x**4
+        eta = c[3] + c[7] * y + c[12] * y2 + x * eta
+        eta = c[1] + c[4] * y + c[8] * y2 + c[13] * y3 + x * eta
+        eta = c[0] + c[2] * y + c[5] * y2 + c[9] * y3 + c[14] * y4 + x * eta
         if loss_scale != 1.0:
             eta = 1.0 - loss_scale * (1.0 - eta)
         mech = torque[k] * w
