@@ -34,8 +34,9 @@ from typing import Any, Iterable, Sequence
 
 import numpy as np
 
+from .table import BLOCK_ENTRIES, driver_values
+
 NOT_FINITE = "not finite"
-BLOCK_ENTRIES = 1 << 18  # entries (steps x combinations) evaluated at once, as the table does
 
 
 def _checks(model) -> list[tuple[Any, Any]]:
@@ -45,11 +46,7 @@ def _checks(model) -> list[tuple[Any, Any]]:
 
 def step_values(table, rows: np.ndarray) -> dict[str, np.ndarray]:
     """Driver values of steps ``rows`` x every combination: ``(len(rows), combinations)``."""
-    model = table.model
-    values = {name: np.asarray(table.exogenous[name], dtype=float)[rows, None] for name in model.exogenous}
-    for name, array in table.control_values.items():
-        values[name] = array if array.shape[0] == 1 else array[rows]
-    return values
+    return driver_values({name: table.exogenous[name] for name in table.model.exogenous}, table.control_values, rows)
 
 
 def evaluate_checks(table, rows: Sequence[int]) -> tuple[list[tuple[Any, Any]], np.ndarray, np.ndarray, np.ndarray]:

@@ -245,17 +245,14 @@ class Model:
         -0.2777777777777778
         """
         shape, groups = self.evaluate_groups(values, parameters)
-        result: dict[str, np.ndarray] = {}
+        if not self.mode_controls:  # one group: the one solution covers every entry
+            (_, part), = groups
+            return {name: part[name] for name in (*part, *self.drivers)}
+        result = {name: np.full(int(np.prod(shape)), np.nan) for name in self.variables}
         for entries, part in groups:
-            if entries is None:  # no modes: the one solution covers every entry
-                return {name: part[name] for name in (*part, *self.drivers)}
-            if not result:
-                result = {name: np.full(int(np.prod(shape)), np.nan) for name in self.variables}
             for name in self.variables:
                 if part.has(name):
                     result[name][entries] = part[name]
-        if not result:  # no entry is in a mode combination with a solution
-            result = {name: np.full(int(np.prod(shape)), np.nan) for name in self.variables}
         result = {name: value.reshape(shape) for name, value in result.items()}
         for m in self.mode_controls:
             result[m] = np.broadcast_to(np.asarray(values[m], dtype=float), shape).copy()

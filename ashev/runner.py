@@ -38,7 +38,7 @@ from .component import InputModel
 from .errors import InputError
 from .model import OK, Model
 from .table import (FeasibilityHint, LookupTable, build_table, check_memory, control_specs_on, exogenous_values,
-                    grid_settings, missing_steps, table_width, topology_grid_settings)
+                    grid_settings, table_unless_missing, table_width, topology_grid_settings)
 from .topology import Topology, load_topology
 from .yamlio import read_text, validated, validation_error
 
@@ -468,18 +468,17 @@ def run(
 
     if controls is None:
         dp_kernel.compile_ahead(topology.instances.values())  # a first run compiles beside the table
-    if hint is not None and controls is None:
-        missed = missing_steps(model, cyc, grids, hint)
-        if missed is not None:
-            timings["table"] = time.perf_counter() - t
-            return RunResult(
-                **base, status=MISSING_ENTRIES, score=missing_score(missed.size, cyc.steps, fail_value),
-                timing_s=time.perf_counter() - start, timings=timings, model=model,
-                missed_steps=[int(s) for s in missed],
-                message=f"no feasible control at {missed.size} of {cyc.steps} steps: {_ranges(missed)}",
-            )
-    table = build_table(model, cyc, grids, hint=hint)
+    found = build_table(model, cyc, grids) if hint is None or controls is not None else \
+        table_unless_missing(model, cyc, grids, hint)
     timings["table"] = time.perf_counter() - t
+    if isinstance(found, np.ndarray):  # the hint found steps without a feasible control first
+        return RunResult(
+            **base, status=MISSING_ENTRIES, score=missing_score(found.size, cyc.steps, fail_value),
+            timing_s=time.perf_counter() - start, timings=timings, model=model,
+            missed_steps=[int(s) for s in found],
+            message=f"no feasible control at {found.size} of {cyc.steps} steps: {_ranges(found)}",
+        )
+    table = found
 
     if controls is not None:
         result = replay(model, table, cyc, controls, options, fail_value)

@@ -346,17 +346,23 @@ class _Setup:
         return len(next(iter(self.exogenous.values())))
 
     def values(self, rows, columns=None) -> dict[str, np.ndarray]:
-        """Driver values of the block ``rows`` (steps) x every combination, or, with
-        ``columns``, of the entries ``(rows[k], columns[k])``."""
-        if columns is None:
-            values = {name: array[rows, None] for name, array in self.exogenous.items()}
-            for name, array in self.control_values.items():
-                values[name] = array if array.shape[0] == 1 else array[rows]
-            return values
-        values = {name: array[rows] for name, array in self.exogenous.items()}
-        for name, array in self.control_values.items():
-            values[name] = array[0, columns] if array.shape[0] == 1 else array[rows, columns]
+        return driver_values(self.exogenous, self.control_values, rows, columns)
+
+
+def driver_values(exogenous: Mapping[str, np.ndarray], control_values: Mapping[str, np.ndarray], rows,
+                  columns=None) -> dict[str, np.ndarray]:
+    """Driver values of a table's block ``rows`` (steps) x every combination, or, with
+    ``columns``, of the entries ``(rows[k], columns[k])``; ``control_values`` as
+    :class:`LookupTable` holds them, ``(1, C)`` or ``(steps, C)``."""
+    if columns is None:
+        values = {name: array[rows, None] for name, array in exogenous.items()}
+        for name, array in control_values.items():
+            values[name] = array if array.shape[0] == 1 else array[rows]
         return values
+    values = {name: array[rows] for name, array in exogenous.items()}
+    for name, array in control_values.items():
+        values[name] = array[0, columns] if array.shape[0] == 1 else array[rows, columns]
+    return values
 
 
 def _setup(model: Model, cycle: Any, grids: Mapping[str, GridSetting] | None) -> _Setup:
@@ -398,12 +404,15 @@ def build_table(
     model: Model,
     cycle: Any,
     grids: Mapping[str, GridSetting] | None = None,
-    hint: "FeasibilityHint | None" = None,
+    hint: FeasibilityHint | None = None,
 ) -> LookupTable:
     """Evaluate ``model`` over every step of ``cycle`` and every control combination
     (``hint``: learns the table's feasible combinations, for :func:`missing_steps`)."""
     start = time.perf_counter()
-    setup = _setup(model, cycle, grids)
+    return _build(model, cycle, _setup(model, cycle, grids), hint, start)
+
+
+def _build(model: Model, cycle: Any, setup: _Setup, hint: FeasibilityHint | None, start: float) -> LookupTable:
     exogenous, specs, controls = setup.exogenous, setup.specs, setup.controls
     combinations, control_values = setup.combinations, setup.control_values
     limits, costs_spec, states = setup.limits, setup.costs, setup.states
@@ -484,7 +493,20 @@ def missing_steps(model: Model, cycle: Any, grids: Mapping[str, GridSetting] | N
     where every step has one (then the whole table is wanted, and :func:`build_table` makes
     it). Exact: the hint's witnesses only decide which steps need every combination
     evaluated."""
+    return _missing(model, _setup(model, cycle, grids), hint)
+
+
+def table_unless_missing(model: Model, cycle: Any, grids: Mapping[str, GridSetting] | None,
+                         hint: FeasibilityHint) -> LookupTable | np.ndarray:
+    """:func:`build_table`, unless :func:`missing_steps` finds steps without a feasible control
+    first: then those steps. Both from one evaluation of the grids and control values."""
+    start = time.perf_counter()
     setup = _setup(model, cycle, grids)
+    missed = _missing(model, setup, hint)
+    return missed if missed is not None else _build(model, cycle, setup, hint, start)
+
+
+def _missing(model: Model, setup: _Setup, hint: FeasibilityHint) -> np.ndarray | None:
     steps, width = setup.steps, setup.combinations.shape[0]
     if not hint.usable(steps) or hint.witnesses.max(initial=-1) >= width:
         return None  # nothing to go by: the whole table decides
