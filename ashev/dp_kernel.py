@@ -101,12 +101,17 @@ def classify_shifts(next_state, grid, shift, first, last):
             first[k] = -1
             continue
         d = row[a] - grid[a]
+        # A row that moves the state by amounts that vary usually shows it at once; a shift
+        # is then checked whole, in a loop with no branch (it vectorises).
         ok = True
-        for i in range(a, b + 1):
-            x = row[i]
-            if not (x == x) or abs((x - grid[i]) - d) > 1e-14:
+        for i in (a + 1, (a + b) // 2, b):
+            if i <= b and not (abs((row[i] - grid[i]) - d) <= 1e-14):
                 ok = False
-                break
+        if ok:
+            xs = row[a:b + 1]
+            gs = grid[a:b + 1]
+            for q in range(b + 1 - a):
+                ok &= abs((xs[q] - gs[q]) - d) <= 1e-14  # False for NaN
         if ok:
             shift[k] = d
             first[k] = a
@@ -183,6 +188,32 @@ def prune_dominated(next_state, cost, order, lo, hi, keep, best, best_state):
         keep[k] = useful
 
 
+@njit(cache=True, inline="always")
+def _first_at_least(a, b, x0, h, d, lo, i_min):
+    """First i in [a, b) with x0 + i h + d >= lo and i >= i_min (b if none): the test rises with i."""
+    a = max(a, i_min)
+    while a < b:
+        m = (a + b) // 2
+        if x0 + m * h + d >= lo:
+            b = m
+        else:
+            a = m + 1
+    return a
+
+
+@njit(cache=True, inline="always")
+def _first_above(a, b, x0, h, d, hi, i_end):
+    """First i in [a, b) with x0 + i h + d > hi or i >= i_end (b if none)."""
+    b = min(b, i_end) if i_end > a else a
+    while a < b:
+        m = (a + b) // 2
+        if x0 + m * h + d > hi:
+            b = m
+        else:
+            a = m + 1
+    return a
+
+
 @njit(cache=True)
 def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, next_state, cost, next_discrete, change, J_out, shift, first,
                   last, i0, i1):
@@ -226,35 +257,61 @@ def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, next_state, cost, next_disc
                 w = d * inv_h - offset
                 a0 = max(i0, first[k])
                 a1 = min(i1, last[k] + 1)
-                for i in range(a0, a1):
+                # x and j rise with i, so the points that take the plain cell form one run
+                # [f0, f1): found by bisection, then a loop with no branch. Points just
+                # outside it may still lie on the feasible range by rounding or in a cell
+                # holding a boundary line: they are next to the run, where the scans below go.
+                f0 = _first_at_least(a0, a1, x0, h, d, lo_fast, -offset)
+                f1 = _first_above(f0, a1, x0, h, d, hi_fast, n - 1 - offset)
+                if f1 > f0:
+                    # Slices indexed from 0: numba then drops its negative-index wrap, and
+                    # the loop vectorises (5x).
+                    low = J[f0 + offset:f1 + offset]
+                    high = J[f0 + offset + 1:f1 + offset + 1]
+                    run = best[f0 - i0:f1 - i0]
+                    for q in range(f1 - f0):
+                        value = ck + low[q] + w * (high[q] - low[q])
+                        b = run[q]
+                        run[q] = value if value < b else b
+                i = f0 - 1
+                while i >= a0:
                     x = x0 + i * h + d
-                    j = i + offset
-                    if (x >= lo_fast) and (x <= hi_fast) and j >= 0 and j < n - 1:
-                        value = ck + J[j] + w * (J[j + 1] - J[j])
-                        if value < best[i - i0]:
-                            best[i - i0] = value
-                    elif (x >= lo - 1e-12) and (x <= hi + 1e-12):
+                    if x < lo - 1e-12:
+                        break
+                    if x <= hi + 1e-12:
                         value = ck + interpolate(J_next, g2, row[i], x0, h, inv_h, n, lbx, lbJ, ubx, ubJ)
                         if value < best[i - i0]:
                             best[i - i0] = value
+                    i -= 1
+                i = f1
+                while i < a1:
+                    x = x0 + i * h + d
+                    if x > hi + 1e-12:
+                        break
+                    if x >= lo - 1e-12:
+                        value = ck + interpolate(J_next, g2, row[i], x0, h, inv_h, n, lbx, lbJ, ubx, ubJ)
+                        if value < best[i - i0]:
+                            best[i - i0] = value
+                    i += 1
                 continue
             special = 0
-            for i in range(i0, i1):
-                x = row[i]
+            xs = row[i0:i1]  # indexed from 0, and cells unsigned: numba drops its negative-index wrap (1.5x)
+            for q in range(i1 - i0):
+                x = xs[q]
                 t = (x - x0) * inv_h
                 if not (t >= 0.0):  # below the grid, or NaN
                     t = 0.0
                 if t > top:
                     t = top
-                j = int(t)
+                j = np.uint64(t)
                 a = J[j]
-                value = ck + a + (t - j) * (J[j + 1] - a)
+                value = ck + a + (t - j) * (J[j + np.uint64(1)] - a)
                 inside = (x >= lo_fast) and (x <= hi_fast)
                 if not inside and (x >= lo - 1e-12) and (x <= hi + 1e-12):
                     special += 1
                 candidate = value if inside else BIG
-                b = best[i - i0]
-                best[i - i0] = candidate if candidate < b else b
+                b = best[q]
+                best[q] = candidate if candidate < b else b
             if special:
                 for i in range(i0, i1):
                     x = row[i]

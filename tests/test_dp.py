@@ -206,6 +206,65 @@ def test_dominance_pruning_keeps_the_best_control_of_every_grid_point(seed):
     np.testing.assert_array_equal(value[keep].min(axis=0), value.min(axis=0))
 
 
+@pytest.mark.parametrize("seed", range(6))
+def test_backward_step_equals_interpolation_at_every_control_and_point(seed):
+    # The kernel's fast paths (a shift's run found by bisection, the cells as unsigned indices)
+    # against the plain definition: the cheapest cost + interpolated cost-to-go over controls.
+    # Rows: shifts over a feasible run, shifts landing 1e-13 past a bound, state-dependent
+    # changes, infeasible entries; slices with boundary lines inside a cell, on a grid point,
+    # and none; one grid block and a thread's part of it.
+    from ashev import dp_kernel
+
+    rng = np.random.default_rng(seed)
+    n, m, G = 41, 120, 2
+    grid = np.linspace(0.2, 0.8, n)
+    x0, h = float(grid[0]), float(grid[1] - grid[0])
+    J = np.cumsum(rng.uniform(0.0, 1.0, (G, n)), axis=1)[:, ::-1].copy()
+    lbx = np.array([0.2 + 0.37 * h, grid[3]])  # inside a cell; on a grid point
+    ubx = np.array([0.8 - 0.61 * h, 0.8])
+    lbJ, ubJ = np.array([J[0, 0] + 0.5, J[1, 3]]), np.array([J[0, -1] - 0.1, J[1, -1]])  # on a grid point: its value
+    J[0, grid < lbx[0]] = dp_kernel.BIG
+    J[0, grid > ubx[0]] = dp_kernel.BIG
+    J[1, grid < lbx[1]] = dp_kernel.BIG
+    d = rng.uniform(-0.15, 0.15, m)
+    d[:10] = lbx[0] - grid[rng.integers(0, n, 10)] - 1e-13  # lands just below a bound, by rounding
+    d[10:20] = np.round(d[10:20] / h) * h  # onto grid points
+    nxt = grid[None, :] + d[:, None]
+    varying = rng.random(m) < 0.4
+    nxt[varying] += 0.05 * d[varying, None] * grid[None, :]
+    first = rng.integers(0, n // 3, m)
+    last = rng.integers(2 * n // 3, n, m)
+    for k in range(m):
+        nxt[k, :first[k]] = np.nan
+        nxt[k, last[k] + 1:] = np.nan
+    holes = rng.random(m) < 0.1
+    nxt[holes, n // 2] = np.nan  # a feasible set in two parts: no shift
+    cost = rng.uniform(0.0, 2.0, m)
+    nd = rng.integers(-1, G, (G, m))
+    change = rng.uniform(0.0, 0.3, (G, G))
+    shift, first_k, last_k = np.empty(m), np.empty(m, dtype=np.int64), np.empty(m, dtype=np.int64)
+    dp_kernel.classify_shifts(nxt, grid, shift, first_k, last_k)
+    assert (first_k >= 0).sum() > m / 3 and (first_k < 0).sum() > m / 4
+
+    inv_h = 1.0 / h
+    expected = np.full((G, n), dp_kernel.BIG)
+    for gi in range(G):
+        for k in range(m):
+            if nd[gi, k] < 0:
+                continue
+            for i in range(n):
+                v = cost[k] + change[gi, nd[gi, k]] + dp_kernel.interpolate.py_func(
+                    J, nd[gi, k], nxt[k, i], x0, h, inv_h, n, lbx, lbJ, ubx, ubJ)
+                expected[gi, i] = min(expected[gi, i], v)
+    expected[expected >= dp_kernel.LIMIT] = dp_kernel.BIG
+    assert (expected < dp_kernel.LIMIT).sum() > G * n / 2
+    for i0, i1 in ((0, n), (5, 23)):
+        out = np.full((G, n), -1.0)
+        dp_kernel.backward_step(J, lbx, lbJ, ubx, ubJ, x0, h, nxt, cost, nd, change, out, shift, first_k, last_k,
+                                i0, i1)
+        np.testing.assert_allclose(out[:, i0:i1], expected[:, i0:i1], rtol=1e-13, atol=0)
+
+
 class Tank:
     """A state whose change depends on the state itself (no constant shift), as a battery's does."""
 
