@@ -255,8 +255,11 @@ class State:
 
     ``choices`` makes the state discrete (its values; the transition returns one of them).
     ``variants`` are alternative transitions selectable by name (the thesis's fixed-voltage
-    battery). ``energy_j_per_unit`` is the energy a unit change of the state stores, used to
-    price a missed target in fuel (thesis eq. 6.2). ``tolerance``, if given, is the state's
+    battery). ``shifts`` may give a transition (by variant name, ``None`` for ``transition``)
+    in a form that spares the dynamic programme its controls x grid table of next states,
+    where the change of state depends on the inputs alone. ``energy_j_per_unit`` is the
+    energy a unit change of the state stores, used to price a missed target in fuel (thesis
+    eq. 6.2). ``tolerance``, if given, is the state's
     own half-width of the terminal window (in its unit), in place of the programme's default.
 
     A discrete state may cost to change: ``change_cost(from_value, to_value)`` is the cost (in
@@ -283,6 +286,13 @@ class State:
         The values of a discrete state.
     variants
         Alternative transitions by name.
+    shifts
+        ``shifts[variant]`` (``None``: for ``transition``) is ``shift(grid, dt_s, *inputs)``,
+        the inputs as 1-D arrays over the controls, returning ``(change, first, last)``: from
+        grid point ``i`` with ``first[k] <= i <= last[k]`` control ``k`` moves the state to
+        ``grid[i] + change[k]``, and from every other point it is infeasible (``first > last``:
+        from none). It returns ``None`` where some control has no such form (the programme
+        then uses the transition), and it agrees with the transition to the bit.
     energy_j_per_unit
         The energy a unit change stores (prices a missed target).
     tolerance
@@ -304,6 +314,7 @@ class State:
     description: str = ""
     choices: tuple[float, ...] | None = None
     variants: Mapping[str, Callable[..., np.ndarray]] = field(default_factory=dict)
+    shifts: Mapping[str | None, Callable[..., tuple | None]] = field(default_factory=dict)
     energy_j_per_unit: float | None = None
     tolerance: float | None = None
     change_cost: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None

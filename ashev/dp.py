@@ -198,7 +198,7 @@ class Problem:
             nd = next_states[t] = self.next_discrete(step)
             split = factorise(nd) if G > 1 else None
             if split is None:
-                self._backward_slice(J[t + 1], bounds[t + 1], self._next_rows(step), step.cost, nd, self.change, J[t],
+                self._backward_slice(J[t + 1], bounds[t + 1], self._moves(step), step.cost, nd, self.change, J[t],
                                      chunks)
             else:
                 self._backward_factorised(J[t + 1], bounds[t + 1], step, split, J[t], chunks)
@@ -210,39 +210,58 @@ class Problem:
         solution.forward_s = time.perf_counter() - start
         return solution
 
-    def _backward_slice(self, J_next, bounds_next, nxt, cost, nd, change, J_out, chunks) -> None:
-        """``J_out`` from the controls ``nxt``/``cost``; controls that lead to one slice only are
-        pruned first where the cost-to-go there never rises with the state."""
+    def _backward_slice(self, J_next, bounds_next, moves, cost, nd, change, J_out, chunks) -> None:
+        """``J_out`` from the controls ``moves``/``cost``; controls given as a table that lead to
+        one slice only are pruned first where the cost-to-go there never rises with the state.
+        Controls given as shifts are not: the shift loop costs less per point than the pruning
+        (0.24 against 0.65 ns here)."""
         lbx, lbJ, ubx, ubJ = bounds_next
+        nxt, shift, first, last = moves
         targets = np.unique(nd[nd >= 0]) if nd.size else np.zeros(0, dtype=np.int64)
-        if J_out.shape[0] == 1 and cost.size > 1 and targets.size == 1:
+        if shift is None and J_out.shape[0] == 1 and cost.size > 1 and targets.size == 1:
             g2 = int(targets[0])
             if dp_kernel.non_increasing(J_next[g2], lbx[g2], ubx[g2], lbJ[g2], ubJ[g2], self.x0, self.h):
                 keep = self._undominated(nxt, cost, lbx[g2], ubx[g2])
                 if not keep.all():
                     nxt, cost, nd = nxt[keep], cost[keep], nd[:, keep]
         m = cost.size
-        shift, first, last = np.empty(m), np.empty(m, dtype=np.int64), np.empty(m, dtype=np.int64)
-        dp_kernel.classify_shifts(nxt, self.grid, shift, first, last)
-        args = (J_next, lbx, lbJ, ubx, ubJ, self.x0, self.h, nxt, cost, nd, change, J_out, shift, first, last)
+        if shift is None:
+            shift, first, last = np.empty(m), np.empty(m, dtype=np.int64), np.empty(m, dtype=np.int64)
+            dp_kernel.classify_shifts(nxt, self.grid, shift, first, last)
+        args = (J_next, lbx, lbJ, ubx, ubJ, self.x0, self.h, self.grid, nxt, cost, nd, change, J_out, shift, first,
+                last)
         if chunks > 1 and J_out.size * m >= PARALLEL_STEP_WORK:
             dp_kernel.backward_step_parallel(*args, chunks)
         else:
             dp_kernel.backward_step(*args, 0, J_out.shape[1])
 
-    def _next_rows(self, step: Step) -> np.ndarray:
-        """Next states on the grid, controls by row, contiguous and writable: always the one
+    def _moves(self, step: Step) -> tuple:
+        """The step's controls on the grid for the kernels: ``(rows, shift, first, last)``.
+
+        ``rows`` are the next states, controls by row, contiguous and writable: always the one
         array type the kernels were compiled for (a read-only view, from a broadcast, would
-        compile each of them again on a first run). A transition that returns the transposed
-        table costs no copy here."""
+        compile each of them again on a first run); ``shift`` is then None. A transition that
+        returns the transposed table costs no copy here. Where the state owner gives the
+        transition as one change per control (``State.shifts``), no table is built: ``rows``
+        is empty and ``shift``/``first``/``last`` say where each control lands."""
         m, n = step.combos.size, self.grid.size
         if self.cont is None:
-            return np.zeros((m, n))
+            return np.zeros((m, n)), None, None, None
+        if self.cont.shift is not None:
+            form = self.cont.shift(self.grid, self.dt, *[np.ascontiguousarray(a) for a in step.inputs])
+            if form is not None:
+                change, first, last = form
+                first = np.clip(np.asarray(first, dtype=np.int64), 0, n)
+                last = np.clip(np.asarray(last, dtype=np.int64), -1, n - 1)
+                empty = first > last
+                first[empty], last[empty] = 0, -1  # lands nowhere: not a row of the general path
+                return (np.empty((m, 0)), np.ascontiguousarray(change, dtype=float), np.ascontiguousarray(first),
+                        np.ascontiguousarray(last))
         inputs = [a[None, :] for a in step.inputs]
         nxt = np.asarray(self.cont.transition(self.grid[:, None], self.dt, *inputs), dtype=float)
         if nxt.shape != (n, m):
             nxt = np.broadcast_to(nxt, (n, m))
-        return np.require(nxt.T, requirements=["C", "W"])
+        return np.require(nxt.T, requirements=["C", "W"]), None, None, None
 
     def _backward_factorised(self, J_next, bounds_next, step, split, J_out, chunks) -> None:
         """See :func:`factorise`: one pass per next discrete state over the controls leading
@@ -255,7 +274,7 @@ class Problem:
             row = np.empty((1, J_out.shape[1]))
             part = Step(step.combos[chosen], np.ascontiguousarray(step.cost[chosen]), [a[chosen] for a in step.inputs],
                         [])
-            self._backward_slice(J_next, bounds_next, self._next_rows(part), part.cost,
+            self._backward_slice(J_next, bounds_next, self._moves(part), part.cost,
                                  np.full((1, chosen.size), g2, dtype=np.int64), no_change, row, chunks)
             return row[0]
 

@@ -191,7 +191,7 @@ def prune_dominated(next_state, cost, order, lo, hi, keep, best, best_state):
 @njit(cache=True, inline="always")
 def _first_at_least(a, b, x0, h, d, lo, i_min):
     """First i in [a, b) with x0 + i h + d >= lo and i >= i_min (b if none): the test rises with i."""
-    a = max(a, i_min)
+    a = min(max(a, i_min), b)
     while a < b:
         m = (a + b) // 2
         if x0 + m * h + d >= lo:
@@ -215,25 +215,27 @@ def _first_above(a, b, x0, h, d, hi, i_end):
 
 
 @njit(cache=True)
-def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, next_state, cost, next_discrete, change, J_out, shift, first,
-                  last, i0, i1):
+def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, next_discrete, change, J_out, shift,
+                  first, last, i0, i1):
     """One backward step for every discrete state and grid point.
 
     ``next_state[k, i]``: continuous state after control ``k`` from grid point ``i``, NaN
     where the control is infeasible there (controls by row, so that the inner loop walks
-    memory contiguously). ``next_discrete[gi, k]``: next discrete state from discrete state
+    memory contiguously); it may have no columns where every control is a shift (below). ``next_discrete[gi, k]``: next discrete state from discrete state
     ``gi``, -1 if not allowed; ``change[gi, g2]`` is the cost of moving between the two (an engine
     start, a gear shift). ``lbx``/``ubx`` bound the feasible range of each slice (the
     grid's ends when it has no boundary line) and ``lbJ``/``ubJ`` are the costs there.
 
     It computes the grid points ``[i0, i1)``: the whole grid, or one thread's block in
-    :func:`backward_step_parallel`. Controls that :func:`classify_shifts` found to move every state by one constant take the
-    shift loop; the others take plain grid interpolation, and the few states that land in a
+    :func:`backward_step_parallel`. Controls that move every state of ``grid[first[k]:last[k] + 1]``
+    by one constant ``shift[k]`` (found by :func:`classify_shifts`, or given by the state's
+    owner: then ``next_state`` is not read for them) take the shift loop; the others take plain grid interpolation, and the few states that land in a
     cell holding a boundary line, or past a bound by rounding only, take a second pass through
     :func:`interpolate`.
     """
     G, n = J_out.shape
     M = cost.shape[0]
+    tabled = next_state.shape[1] > 0
     inv_h = 1.0 / h
     top = n - 1 - 1e-9
     best = np.empty(i1 - i0)
@@ -279,7 +281,8 @@ def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, next_state, cost, next_disc
                     if x < lo - 1e-12:
                         break
                     if x <= hi + 1e-12:
-                        value = ck + interpolate(J_next, g2, row[i], x0, h, inv_h, n, lbx, lbJ, ubx, ubJ)
+                        value = ck + interpolate(J_next, g2, row[i] if tabled else grid[i] + d, x0, h, inv_h, n, lbx,
+                                                 lbJ, ubx, ubJ)
                         if value < best[i - i0]:
                             best[i - i0] = value
                     i -= 1
@@ -289,7 +292,8 @@ def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, next_state, cost, next_disc
                     if x > hi + 1e-12:
                         break
                     if x >= lo - 1e-12:
-                        value = ck + interpolate(J_next, g2, row[i], x0, h, inv_h, n, lbx, lbJ, ubx, ubJ)
+                        value = ck + interpolate(J_next, g2, row[i] if tabled else grid[i] + d, x0, h, inv_h, n, lbx,
+                                                 lbJ, ubx, ubJ)
                         if value < best[i - i0]:
                             best[i - i0] = value
                     i += 1
@@ -325,15 +329,15 @@ def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, next_state, cost, next_disc
 
 
 @njit(cache=True, parallel=True)
-def backward_step_parallel(J_next, lbx, lbJ, ubx, ubJ, x0, h, next_state, cost, next_discrete, change, J_out, shift,
-                           first, last, chunks):
+def backward_step_parallel(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, next_discrete, change, J_out,
+                           shift, first, last, chunks):
     """:func:`backward_step` over ``chunks`` blocks of grid points on numba's threads. Only
     large steps take it (see ``PARALLEL_WORK`` in :mod:`ashev.dp`): a thread's start costs
     more than a small step, and its compilation (once per installation) more than a short run."""
     n = J_out.shape[1]
     for c in prange(chunks):
-        backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, next_state, cost, next_discrete, change, J_out, shift, first,
-                      last, c * n // chunks, (c + 1) * n // chunks)
+        backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, next_discrete, change, J_out, shift,
+                      first, last, c * n // chunks, (c + 1) * n // chunks)
 
 
 @njit(cache=True)
@@ -372,7 +376,9 @@ def _warm_up() -> None:
     moves, change = np.zeros((1, 1), dtype=np.int64), np.zeros((1, 1))
     shift, first, last = np.zeros(1), np.zeros(1, dtype=np.int64), np.full(1, 2, dtype=np.int64)
     classify_shifts(rows, grid, shift, first, last)
-    backward_step(J, *bound, 0.0, 1.0, rows, cost, moves, change, np.empty((1, 3)), shift, first, last, 0, 3)
+    backward_step(J, *bound, 0.0, 1.0, grid, rows, cost, moves, change, np.empty((1, 3)), shift, first, last, 0, 3)
+    backward_step(J, *bound, 0.0, 1.0, grid, np.empty((1, 0)), cost, moves, change, np.empty((1, 3)), shift, first, last,
+                  0, 3)
     points = np.zeros((1, 1))
     points.flags.writeable = False  # as the forward pass passes them
     evaluate_points(J, *bound, 0.0, 1.0, 0, points, cost, moves, change, np.empty(1), np.empty(1, dtype=np.int64))

@@ -48,6 +48,7 @@ class StateSpec:
     initial: float | None
     target: float | None
     tolerance: float = 1e-3  # half-width of the terminal window
+    shift: Callable[..., tuple | None] | None = None  # the transition as a change per control (State.shifts)
 
 
 @dataclass
@@ -162,13 +163,13 @@ def all_state_specs(table: LookupTable, options: DPOptions) -> tuple[list[StateS
         for state in component.states():
             name = component.dotted(state.name)
             if options.variant and options.variant in state.variants:
-                transition = state.variants[options.variant]
+                transition, shift = state.variants[options.variant], state.shifts.get(options.variant)
             else:
-                transition = state.transition
+                transition, shift = state.transition, state.shifts.get(None)
             initial = options.initial.get(name, state.initial)
             target = options.target[name] if name in options.target else state.target
             tolerance = options.tolerances.get(name, state.tolerance if state.tolerance else options.tolerance)
-            spec = StateSpec(name, component, state, transition, initial, target, float(tolerance))
+            spec = StateSpec(name, component, state, transition, initial, target, float(tolerance), shift)
             (discrete if state.discrete else continuous).append(spec)
     names = {s.name for s in continuous}
     for name in options.grid:

@@ -191,6 +191,39 @@ def test_battery_scaling():
     assert float(big.ocv(0.5)) == pytest.approx(float(small.ocv(0.5)))
 
 
+@pytest.mark.parametrize("name,scale", [("battery_nimh_6_5ah", 1.0), ("battery_prius2010_6_5ah", 0.6),
+                                        ("battery_prius2010_6_5ah", 1.7)])
+def test_battery_nominal_shift_form_equals_its_transition_on_the_grid(name, scale):
+    # The programme builds no table where the state owner gives its transition as a change per
+    # control (State.shifts): that form must be the table, to the bit, with the same
+    # infeasible points, over powers from past the charge limit to past the discharge limit.
+    bat = entry(name, scale=scale)
+    grid = np.linspace(bat.parameters.soc_min, bat.parameters.soc_max, 501)
+    discharge, charge = bat.power_limits(grid)
+    power = np.linspace(-1.2 * charge.max(), 1.2 * discharge.max(), 397)
+    current, voltage = power / 200.0, np.full(power.size, 200.0)
+    table = bat.transition_nominal(grid[:, None], 1.0, current[None, :], voltage[None, :]).T
+    form = bat.shift_nominal(grid, 1.0, current, voltage)
+    assert form is not None
+    change, first, last = form
+    rebuilt = np.full(table.shape, np.nan)
+    for k in range(power.size):
+        rebuilt[k, first[k]:last[k] + 1] = grid[first[k]:last[k] + 1] + change[k]
+    np.testing.assert_array_equal(rebuilt, table)  # NaN where infeasible, equal bits elsewhere
+    assert np.isnan(table).any() and (~np.isnan(table)).any()
+    partly = (first > 0) | (last < grid.size - 1)
+    assert (partly & (first <= last)).any()  # some powers feasible over part of the grid only
+
+
+def test_battery_shift_form_declines_limits_with_two_peaks():
+    from ashev_std.battery import _superlevel_runs
+
+    table = np.array([[0.0, 2.0, 1.0, 3.0, 0.5]])
+    assert _superlevel_runs(table, 0, np.array([1.5])) is None
+    first, last = _superlevel_runs(np.array([[0.0, 2.0, 3.0, 1.0, 0.5]]), 0, np.array([1.5, 0.2, 5.0]))
+    assert list(first[:2]) == [1, 1] and list(last[:2]) == [2, 4] and first[2] > last[2]  # [1, 2]; [1, 4]; none
+
+
 # -- transmissions -----------------------------------------------------------------------
 def test_gearbox_ratios_scale_at_constant_mass():
     gearbox = entry("gearbox_5speed", scale=1.5)

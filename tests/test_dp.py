@@ -260,9 +260,29 @@ def test_backward_step_equals_interpolation_at_every_control_and_point(seed):
     assert (expected < dp_kernel.LIMIT).sum() > G * n / 2
     for i0, i1 in ((0, n), (5, 23)):
         out = np.full((G, n), -1.0)
-        dp_kernel.backward_step(J, lbx, lbJ, ubx, ubJ, x0, h, nxt, cost, nd, change, out, shift, first_k, last_k,
+        dp_kernel.backward_step(J, lbx, lbJ, ubx, ubJ, x0, h, grid, nxt, cost, nd, change, out, shift, first_k, last_k,
                                 i0, i1)
         np.testing.assert_allclose(out[:, i0:i1], expected[:, i0:i1], rtol=1e-13, atol=0)
+
+    # The shifts alone, given as (shift, first, last) with no table (State.shifts), against the
+    # same definition on the table they stand for.
+    s = first_k >= 0
+    rows = np.full((s.sum(), n), np.nan)
+    for r, k in enumerate(np.flatnonzero(s)):
+        rows[r, first_k[k]:last_k[k] + 1] = grid[first_k[k]:last_k[k] + 1] + shift[k]
+    expected = np.full((G, n), dp_kernel.BIG)
+    for gi in range(G):
+        for r, k in enumerate(np.flatnonzero(s)):
+            if nd[gi, k] >= 0:
+                for i in range(n):
+                    v = cost[k] + change[gi, nd[gi, k]] + dp_kernel.interpolate.py_func(
+                        J, nd[gi, k], rows[r, i], x0, h, inv_h, n, lbx, lbJ, ubx, ubJ)
+                    expected[gi, i] = min(expected[gi, i], v)
+    expected[expected >= dp_kernel.LIMIT] = dp_kernel.BIG
+    out = np.full((G, n), -1.0)
+    dp_kernel.backward_step(J, lbx, lbJ, ubx, ubJ, x0, h, grid, np.empty((s.sum(), 0)), cost[s], nd[:, s], change,
+                            out, shift[s], first_k[s], last_k[s], 0, n)
+    np.testing.assert_allclose(out, expected, rtol=1e-13, atol=0)
 
 
 class Tank:
@@ -380,3 +400,34 @@ def test_two_discrete_states_with_change_costs_equal_enumeration(seed, factorise
     starts = np.sum((on[:-1] == 0) & (on[1:] == 1))
     shifts = np.sum(solution.states["g.gear"][:-1] != solution.states["g.gear"][1:])
     assert solution.switching_cost == pytest.approx(starts * engine.start_cost + shifts * gear.price, abs=1e-12)
+
+
+def test_a_transition_given_as_shifts_gives_the_tables_optimum(monkeypatch):
+    # The thesis's fixed-voltage battery gives its transition as one change per control, and
+    # the programme then builds no next-state table and prunes nothing: the same optimum as
+    # from the table, on the thesis's powersplit over HWFET's first 120 s, with boundary lines.
+    import ashev
+    from ashev.cycles import load_cycle
+    from ashev.table import build_table
+    from ashev_std.battery import Battery
+    from ashev_std.thesis import thesis_spec
+
+    table = build_table(ashev.assemble(ashev.topology_from_dict(thesis_spec("powersplit"))), load_cycle("hwfet_start"))
+    options = DPOptions(grid={"bat.soc": 301}, variant="nominal")
+    calls = []
+    shift_nominal = Battery.shift_nominal
+
+    def recording(self, *args):
+        form = shift_nominal(self, *args)
+        calls.append(form is not None)
+        return form
+
+    monkeypatch.setattr(Battery, "shift_nominal", recording)
+    shifted = Problem(table, options).solve()
+    assert calls and all(calls)
+    monkeypatch.setattr(Battery, "shift_nominal", lambda self, *args: None)
+    tabled = Problem(table, options).solve()
+    assert shifted.status == tabled.status == "ok"
+    assert shifted.cost_to_go == pytest.approx(tabled.cost_to_go, rel=1e-12)
+    assert shifted.cost == pytest.approx(tabled.cost, rel=1e-12)
+    np.testing.assert_array_equal(shifted.combos, tabled.combos)

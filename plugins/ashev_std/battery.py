@@ -182,6 +182,26 @@ class Battery(Component):
         power = np.asarray(current) * np.asarray(voltage)
         return self.soc_change(soc, dt_s, power, fixed_voltage=self.parameters.nominal_voltage_v)
 
+    def shift_nominal(self, grid, dt_s, current, voltage):
+        """``transition_nominal`` on the programme's state grid as one change per control: at
+        a fixed voltage the change of SOC depends on the power alone, and each power limit
+        rises with the SOC and then falls (or only one of them), so each power is feasible
+        over one run of SOC. The same arithmetic as ``_soc_table``: the same next states to
+        the bit. ``None`` for a pack whose limits have more than one peak."""
+        grid = np.asarray(grid, dtype=float)
+        props = self._properties(grid)
+        power = np.asarray(current, dtype=float) * np.asarray(voltage, dtype=float)
+        discharge = _superlevel_runs(props, 3, power)  # power <= p_dis
+        charge = _superlevel_runs(props, 4, -power)  # -power <= p_chg
+        if discharge is None or charge is None:
+            return None
+        p = self.parameters
+        q = np.where(power > 0, power / p.inverter_efficiency, power * p.inverter_efficiency)
+        cell_current = q / p.nominal_voltage_v
+        per_ah = float(dt_s) / (3600.0 * self.capacity_ah())
+        change = np.where(cell_current < 0, p.coulombic_efficiency, 1.0) * cell_current * per_ah
+        return -change, np.maximum(discharge[0], charge[0]), np.minimum(discharge[1], charge[1])
+
     def energy(self, series, dt_s, *, variant=None):
         """Net discharge of the cells' chemical store, and the losses between it and the bus.
 
@@ -218,7 +238,7 @@ class Battery(Component):
         return [
             State("soc", "-", p.soc_min, p.soc_max, p.soc_initial, p.soc_initial,
                   ("terminal.current", "terminal.voltage"), self.transition, "state of charge",
-                  variants={"nominal": self.transition_nominal},
+                  variants={"nominal": self.transition_nominal}, shifts={"nominal": self.shift_nominal},
                   energy_j_per_unit=3600.0 * self.capacity_ah() * p.nominal_voltage_v)
         ]
 
@@ -238,6 +258,39 @@ class Battery(Component):
 
     def mass_kg(self) -> float:
         return self.parameters.mass_kg * self.scale
+
+
+def _superlevel_runs(table: np.ndarray, row: int, levels: np.ndarray):
+    """For each level, the first and last index where ``table[row] >= level``: one run, as
+    the row rises to its peak and then falls (either part may be empty); ``None`` if it
+    does not."""
+    shape = _peak_shape(table, row)
+    if shape is None:
+        return None
+    peak, rising, falling_reversed = shape
+    first = np.searchsorted(rising, levels, side="left")
+    last = peak + falling_reversed.size - 1 - np.searchsorted(falling_reversed, levels, side="left")
+    return first.astype(np.int64), last.astype(np.int64)
+
+
+_PEAKS: dict = {}  # (id of a grid's pack properties, row) -> (the table, its peak's split): asked every step
+
+
+def _peak_shape(table: np.ndarray, row: int):
+    """``(peak, rising part, falling part reversed)`` of a single-peaked ``table[row]``, else None."""
+    known = _PEAKS.get((id(table), row))
+    if known is not None and known[0] is table:
+        return known[1]
+    values = table[row]
+    peak = int(np.argmax(values))
+    rising, falling = values[:peak + 1], values[peak:]
+    shape = None
+    if not (np.any(np.diff(rising) < 0) or np.any(np.diff(falling) > 0)):
+        shape = (peak, rising, np.ascontiguousarray(falling[::-1]))
+    if len(_PEAKS) > 16:
+        _PEAKS.clear()
+    _PEAKS[(id(table), row)] = (table, shape)
+    return shape
 
 
 @hookimpl
