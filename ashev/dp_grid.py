@@ -110,41 +110,77 @@ def _control_value(J_row, index, weight, digits, k, strides, corners, wts):
     return _multilinear(J_row, index.shape[0], corners, base, strides, wts)
 
 
-@njit(cache=True, inline="always")
-def _bilinear(J_row, base, stride, w0, w1):
-    """The two-state case of :func:`_multilinear`, unrolled."""
-    total = 0.0
-    c = (1.0 - w0) * (1.0 - w1)
-    if c > 0.0:
-        v = J_row[base]
-        if v >= LIMIT:
-            return BIG
-        total += c * v
-    c = (1.0 - w0) * w1
-    if c > 0.0:
-        v = J_row[base + 1]
-        if v >= LIMIT:
-            return BIG
-        total += c * v
-    c = w0 * (1.0 - w1)
-    if c > 0.0:
-        v = J_row[base + stride]
-        if v >= LIMIT:
-            return BIG
-        total += c * v
-    c = w0 * w1
-    if c > 0.0:
-        v = J_row[base + stride + 1]
-        if v >= LIMIT:
-            return BIG
-        total += c * v
-    return total
+@njit(cache=True)
+def backward_rows_2d(J_next, index_t, weight_t, n, cost, next_discrete, change, J_out, r_start, r_stop):
+    """:func:`backward_step` for two states, over the rows ``[r_start, r_stop)`` of the first
+    state's grid; ``index_t``/``weight_t`` hold the cells by control, ``(2, m, points)``.
+
+    Controls are outermost, so that a control's row of the first state fixes two rows of the
+    cost-to-go, and the second state's cells are walked contiguously in a loop with no branch:
+    a corner with no weight adds nothing, and one that is used and infeasible makes the point
+    infeasible, as in :func:`_multilinear` (which adds the corners in another order).
+    """
+    G = J_out.shape[0]
+    n1 = n[1]
+    m = cost.shape[0]
+    best = np.empty((r_stop - r_start) * n1)
+    for g in range(G):
+        best[:] = BIG
+        for k in range(m):
+            gn = next_discrete[g, k]
+            if gn < 0:
+                continue
+            ck = cost[k] + change[g, gn]
+            J = J_next[gn]
+            cells = index_t[1, k]
+            weights = weight_t[1, k]
+            for i0 in range(r_start, r_stop):
+                j0 = index_t[0, k, i0]
+                if j0 < 0:
+                    continue
+                w0 = weight_t[0, k, i0]
+                low = J[j0 * n1:(j0 + 1) * n1]  # slices indexed from 0: no negative-index wrap
+                high = J[(j0 + 1) * n1:(j0 + 2) * n1]
+                out = best[(i0 - r_start) * n1:(i0 - r_start + 1) * n1]
+                for i1 in range(n1):
+                    j1 = cells[i1]
+                    j = np.uint64(max(j1, 0))
+                    w1 = weights[i1]
+                    c00, c01 = (1.0 - w0) * (1.0 - w1), (1.0 - w0) * w1
+                    c10, c11 = w0 * (1.0 - w1), w0 * w1
+                    # The corners in use (an unused one counts 0); the worst says if one is
+                    # infeasible (as floats: a float max vectorises where boolean logic did not).
+                    u00 = low[j] if c00 > 0.0 else 0.0
+                    u01 = low[j + np.uint64(1)] if c01 > 0.0 else 0.0
+                    u10 = high[j] if c10 > 0.0 else 0.0
+                    u11 = high[j + np.uint64(1)] if c11 > 0.0 else 0.0
+                    worst = max(max(u00, u01), max(u10, u11)) if j1 >= 0 else BIG
+                    total = 0.0
+                    total += c00 * u00
+                    total += c01 * u01
+                    total += c10 * u10
+                    total += c11 * u11
+                    value = BIG if worst >= LIMIT else ck + total
+                    b = out[i1]
+                    out[i1] = value if value < b else b
+        for q in range((r_stop - r_start) * n1):
+            v = best[q]
+            J_out[g, r_start * n1 + q] = v if v < LIMIT else BIG
+
+
+@njit(cache=True, parallel=True)
+def backward_rows_2d_parallel(J_next, index_t, weight_t, n, cost, next_discrete, change, J_out, chunks):
+    """:func:`backward_rows_2d` over ``chunks`` blocks of the first state's rows on numba's threads."""
+    rows = n[0]
+    for c in prange(chunks):
+        backward_rows_2d(J_next, index_t, weight_t, n, cost, next_discrete, change, J_out, c * rows // chunks,
+                         (c + 1) * rows // chunks)
 
 
 @njit(cache=True)
 def backward_step(J_next, index, weight, n, strides, cost, next_discrete, change, J_out, p_start, p_stop):
     """``J_out[g, p] = min_k cost[k] + change[g, g'] + J_next[g'(g, k), x'(p, k)]`` over the flattened grid's
-    points ``[p_start, p_stop)``."""
+    points ``[p_start, p_stop)``: three states or more (two take :func:`backward_rows_2d`)."""
     G, N = J_out.shape
     D = n.shape[0]
     m = cost.shape[0]
@@ -152,32 +188,17 @@ def backward_step(J_next, index, weight, n, strides, cost, next_discrete, change
     for g in range(G):
         for p in range(p_start, p_stop):
             best = BIG
-            if D == 2:
-                i0 = p // strides[0]
-                i1 = p % n[1]
-                idx0, idx1 = index[0, i0], index[1, i1]
-                w0s, w1s = weight[0, i0], weight[1, i1]
-                for k in range(m):
-                    gn = next_discrete[g, k]
-                    j0, j1 = idx0[k], idx1[k]
-                    if gn < 0 or j0 < 0 or j1 < 0:
-                        continue
-                    value = cost[k] + change[g, gn] + _bilinear(J_next[gn], j0 * strides[0] + j1, strides[0],
-                                                                w0s[k], w1s[k])
+            digits = np.empty(D, dtype=np.int64)
+            wts = np.empty(D)
+            for d in range(D):
+                digits[d] = (p // strides[d]) % n[d]
+            for k in range(m):
+                gn = next_discrete[g, k]
+                if gn >= 0:
+                    value = cost[k] + change[g, gn] + _control_value(J_next[gn], index, weight, digits, k, strides,
+                                                                     corners, wts)
                     if value < best:
                         best = value
-            else:
-                digits = np.empty(D, dtype=np.int64)
-                wts = np.empty(D)
-                for d in range(D):
-                    digits[d] = (p // strides[d]) % n[d]
-                for k in range(m):
-                    gn = next_discrete[g, k]
-                    if gn >= 0:
-                        value = cost[k] + change[g, gn] + _control_value(J_next[gn], index, weight, digits, k,
-                                                                         strides, corners, wts)
-                        if value < best:
-                            best = value
             J_out[g, p] = best if best < LIMIT else BIG
 
 
@@ -202,7 +223,16 @@ def parallel_chunks(steps, discrete_states: int, points: int) -> int:
 def backward(J_next, index, weight, n, strides, cost, next_discrete, change, J_out, chunks=1) -> None:
     """One backward step, in ``chunks`` blocks on numba's threads (:func:`parallel_chunks`)
     where the step is large enough to pay for them."""
-    if chunks > 1 and J_out.size * cost.size >= PARALLEL_STEP_WORK:
+    parallel = chunks > 1 and J_out.size * cost.size >= PARALLEL_STEP_WORK
+    if n.shape[0] == 2:
+        index_t = np.ascontiguousarray(index.transpose(0, 2, 1))  # cells by control
+        weight_t = np.ascontiguousarray(weight.transpose(0, 2, 1))
+        if parallel:
+            backward_rows_2d_parallel(J_next, index_t, weight_t, n, cost, next_discrete, change, J_out,
+                                      min(chunks, int(n[0])))
+        else:
+            backward_rows_2d(J_next, index_t, weight_t, n, cost, next_discrete, change, J_out, 0, int(n[0]))
+    elif parallel:
         backward_step_parallel(J_next, index, weight, n, strides, cost, next_discrete, change, J_out, chunks)
     else:
         backward_step(J_next, index, weight, n, strides, cost, next_discrete, change, J_out, 0, J_out.shape[1])

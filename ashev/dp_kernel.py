@@ -341,6 +341,28 @@ def backward_step_parallel(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, 
 
 
 @njit(cache=True)
+def cheapest_moves(W, change, allowed, J_out):
+    """``J_out[g] = min over g2 allowed from g of change[g, g2] + W[g2]`` (BIG where infeasible):
+    the last part of a factorised backward step (``ashev.dp_problem.factorised_backward``)."""
+    G, n = J_out.shape
+    for g in range(G):
+        out = J_out[g]
+        out[:] = BIG
+        for g2 in range(W.shape[0]):
+            if not allowed[g, g2]:
+                continue
+            c = change[g, g2]
+            row = W[g2]
+            for i in range(n):  # indexed from 0, no branch: it vectorises
+                v = c + row[i]
+                b = out[i]
+                out[i] = v if v < b else b
+        for i in range(n):
+            v = out[i]
+            out[i] = v if v < LIMIT else BIG
+
+
+@njit(cache=True)
 def evaluate_points(J_next, lbx, lbJ, ubx, ubJ, x0, h, gi, next_state, cost, next_discrete, change, out_value,
                     out_arg):
     """Best control at arbitrary points: ``next_state[p, k]`` from point ``p`` of slice ``gi``.
@@ -383,6 +405,7 @@ def _warm_up() -> None:
     points.flags.writeable = False  # as the forward pass passes them
     evaluate_points(J, *bound, 0.0, 1.0, 0, points, cost, moves, change, np.empty(1), np.empty(1, dtype=np.int64))
     non_increasing(J[0], 0.0, 2.0, 0.0, 0.0, 0.0, 1.0)
+    cheapest_moves(J, change, np.ones((1, 1), dtype=np.bool_), np.empty((1, 3)))
     keys = np.empty(1)
     order_keys(rows, grid, keys)
     prune_dominated(rows, cost, np.zeros(1, dtype=np.int64), 0.0, 2.0, np.empty(1, dtype=np.bool_), np.empty(3),

@@ -11,7 +11,7 @@ from typing import Callable, Mapping
 import numpy as np
 
 from .component import Component, State
-from .dp_kernel import BIG, LIMIT
+from .dp_kernel import BIG, LIMIT, cheapest_moves
 from .errors import InputError
 from .table import LookupTable
 
@@ -276,10 +276,4 @@ def factorised_backward(split: tuple[np.ndarray, np.ndarray], change: np.ndarray
     W = np.full((G, n), BIG)
     for g2 in np.unique(target[target >= 0]):
         W[g2] = best_over(np.flatnonzero(target == g2), int(g2))
-    for g in range(G):
-        moves = np.flatnonzero(allowed[g])
-        if moves.size == 0:
-            J_out[g] = BIG
-            continue
-        best = np.min(change[g, moves][:, None] + W[moves], axis=0)
-        J_out[g] = np.where(best < LIMIT, best, BIG)
+    cheapest_moves(W, change, allowed, J_out)

@@ -130,3 +130,41 @@ def _specs(table):
     from ashev.dp import all_state_specs
 
     return all_state_specs(table, DPOptions(grid={"a.x": 5, "b.x": 3}))
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_two_state_row_kernel_equals_the_general_kernel(seed):
+    # The two-state kernel (controls outermost, no branch in its inner loop) against the general
+    # D-state one: infeasible corners with and without weight, weights snapped to 0 and 1,
+    # next states off the grid, controls not allowed from some discrete states, threads' rows.
+    # The general kernel adds the corners in another order: equal to rounding, and infeasible
+    # at the same points.
+    from ashev import dp_grid
+
+    rng = np.random.default_rng(seed)
+    n = np.array([13, 7], dtype=np.int64)
+    strides = np.array([7, 1], dtype=np.int64)
+    G, m, points = 2, 6, 13
+    J = rng.uniform(0.0, 5.0, (G, 13 * 7))
+    J[rng.random(J.shape) < 0.3] = dp_grid.BIG
+    index = np.stack([rng.integers(-1, n[d] - 1, (points, m)) for d in range(2)])
+    index[1, 7:] = -1  # the second state has 7 grid values: rows beyond it are unused
+    weight = rng.uniform(0.0, 1.0, (2, points, m))
+    weight[rng.random(weight.shape) < 0.25] = 0.0
+    weight[rng.random(weight.shape) < 0.1] = 1.0
+    cost = rng.uniform(0.0, 1.0, m)
+    nd = rng.integers(-1, G, (G, m))
+    change = rng.uniform(0.0, 0.2, (G, G))
+    general = np.empty((G, 91))
+    dp_grid.backward_step(J, index, weight, n, strides, cost, nd, change, general, 0, 91)
+    assert (general < dp_grid.LIMIT).any() and (general >= dp_grid.LIMIT).any()
+    rows = np.empty((G, 91))
+    dp_grid.backward(J, index, weight, n, strides, cost, nd, change, rows)
+    np.testing.assert_array_equal(rows >= dp_grid.LIMIT, general >= dp_grid.LIMIT)
+    np.testing.assert_allclose(rows, general, rtol=1e-14, atol=0)
+    index_t = np.ascontiguousarray(index.transpose(0, 2, 1))
+    weight_t = np.ascontiguousarray(weight.transpose(0, 2, 1))
+    parts = np.full((G, 91), -1.0)
+    for r0, r1 in ((0, 5), (5, 13)):  # as the threads split the rows
+        dp_grid.backward_rows_2d(J, index_t, weight_t, n, cost, nd, change, parts, r0, r1)
+    np.testing.assert_array_equal(parts, rows)
