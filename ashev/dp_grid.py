@@ -181,7 +181,7 @@ def backward_rows_2d_parallel(J_next, index_t, weight_t, n, cost, next_discrete,
 def backward_step(J_next, index, weight, n, strides, cost, next_discrete, change, J_out, p_start, p_stop):
     """``J_out[g, p] = min_k cost[k] + change[g, g'] + J_next[g'(g, k), x'(p, k)]`` over the flattened grid's
     points ``[p_start, p_stop)``: three states or more (two take :func:`backward_rows_2d`)."""
-    G, N = J_out.shape
+    G = J_out.shape[0]
     D = n.shape[0]
     m = cost.shape[0]
     corners = 1 << D
@@ -212,12 +212,12 @@ def backward_step_parallel(J_next, index, weight, n, strides, cost, next_discret
                       (c + 1) * N // chunks)
 
 
-def parallel_chunks(steps, discrete_states: int, points: int) -> int:
+def parallel_chunks(steps, discrete_states: int, points: int, run_work: int = PARALLEL_RUN_WORK) -> int:
     """Blocks of grid points each backward step of a programme is split into on numba's threads:
-    1 (serial) unless the programme is long (``PARALLEL_RUN_WORK``), else two per thread at
-    most, each of at least 256 points."""
+    1 (serial) unless the programme is long (``run_work``), else two per thread at most, each
+    of at least 256 points."""
     work = discrete_states * points * sum(step.cost.size for step in steps)
-    return min(max(1, points // 256), 2 * numba.get_num_threads()) if work >= PARALLEL_RUN_WORK else 1
+    return min(max(1, points // 256), 2 * numba.get_num_threads()) if work >= run_work else 1
 
 
 def backward(J_next, index, weight, n, strides, cost, next_discrete, change, J_out, chunks=1) -> None:

@@ -11,7 +11,7 @@ from typing import Callable, Mapping
 import numpy as np
 
 from .component import Component, State
-from .dp_kernel import BIG, LIMIT, cheapest_moves
+from .dp_kernel import BIG, cheapest_moves
 from .errors import InputError
 from .table import LookupTable
 

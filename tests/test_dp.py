@@ -406,11 +406,12 @@ def test_a_transition_given_as_shifts_gives_the_tables_optimum(monkeypatch):
     # The thesis's fixed-voltage battery gives its transition as one change per control, and
     # the programme then builds no next-state table and prunes nothing: the same optimum as
     # from the table, on the thesis's powersplit over HWFET's first 120 s, with boundary lines.
+    from ashev_std.battery import Battery
+    from ashev_std.thesis import thesis_spec
+
     import ashev
     from ashev.cycles import load_cycle
     from ashev.table import build_table
-    from ashev_std.battery import Battery
-    from ashev_std.thesis import thesis_spec
 
     table = build_table(ashev.assemble(ashev.topology_from_dict(thesis_spec("powersplit"))), load_cycle("hwfet_start"))
     options = DPOptions(grid={"bat.soc": 301}, variant="nominal")
