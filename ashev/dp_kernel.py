@@ -239,6 +239,8 @@ def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, nex
     inv_h = 1.0 / h
     top = n - 1 - 1e-9
     best = np.empty(i1 - i0)
+    cell_t = np.empty(i1 - i0)  # the general rows' cells: position, and cell - point index
+    cell_offset = np.empty(i1 - i0, dtype=np.int64)
     for gi in range(G):
         best[:] = BIG
         for k in range(M):
@@ -299,23 +301,60 @@ def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, nex
                     i += 1
                 continue
             special = 0
-            xs = row[i0:i1]  # indexed from 0, and cells unsigned: numba drops its negative-index wrap (1.5x)
-            for q in range(i1 - i0):
+            xs = row[i0:i1]
+            m = i1 - i0
+            # The cells first, in a loop with no branch: position t, and cell - point index.
+            o_low, o_high = n, -n
+            lo_near, hi_near = lo - 1e-12, hi + 1e-12
+            for q in range(m):
                 x = xs[q]
                 t = (x - x0) * inv_h
-                if not (t >= 0.0):  # below the grid, or NaN
-                    t = 0.0
-                if t > top:
-                    t = top
-                j = np.uint64(t)
-                a = J[j]
-                value = ck + a + (t - j) * (J[j + np.uint64(1)] - a)
-                inside = (x >= lo_fast) and (x <= hi_fast)
-                if not inside and (x >= lo - 1e-12) and (x <= hi + 1e-12):
-                    special += 1
-                candidate = value if inside else BIG
-                b = best[q]
-                best[q] = candidate if candidate < b else b
+                t = t if t >= 0.0 else 0.0  # below the grid, or NaN
+                t = t if t <= top else top
+                cell_t[q] = t
+                o = np.int64(t) - (q + i0)
+                cell_offset[q] = o
+                inside = (x >= lo_fast) & (x <= hi_fast)
+                o_low = min(o_low, o if inside else n)
+                o_high = max(o_high, o if inside else -n)
+                near = (x >= lo_near) & (x <= hi_near)
+                special += 1 if near else 0
+                special -= 1 if inside else 0
+            if o_high - o_low <= 6:
+                # The state moves by nearly one amount (a battery's rows take one or two
+                # offsets): a pass of contiguous slices per offset, which numba vectorises,
+                # where it does not vectorise a gather (0.37 -> 0.28 s on the benchmark's rows).
+                for o in range(o_low, o_high + 1):
+                    qa = max(0, -o - i0)
+                    qb = min(m, n - 1 - o - i0)
+                    if qb <= qa:
+                        continue
+                    low = J[qa + i0 + o:qb + i0 + o]
+                    high = J[qa + i0 + o + 1:qb + i0 + o + 1]
+                    ts = cell_t[qa:qb]
+                    offs = cell_offset[qa:qb]
+                    points = xs[qa:qb]
+                    run = best[qa:qb]
+                    base = float(qa + i0 + o)
+                    for p in range(qb - qa):
+                        a = low[p]
+                        value = ck + a + (ts[p] - (base + p)) * (high[p] - a)
+                        x = points[p]
+                        use = (offs[p] == o) & (x >= lo_fast) & (x <= hi_fast)
+                        candidate = value if use else BIG
+                        b = run[p]
+                        run[p] = candidate if candidate < b else b
+            else:  # cells unsigned: numba drops its negative-index wrap
+                for q in range(m):
+                    x = xs[q]
+                    t = cell_t[q]
+                    j = np.uint64(t)
+                    a = J[j]
+                    value = ck + a + (t - j) * (J[j + np.uint64(1)] - a)
+                    inside = (x >= lo_fast) and (x <= hi_fast)
+                    candidate = value if inside else BIG
+                    b = best[q]
+                    best[q] = candidate if candidate < b else b
             if special:
                 for i in range(i0, i1):
                     x = row[i]

@@ -237,6 +237,8 @@ def test_backward_step_equals_interpolation_at_every_control_and_point(seed):
     for k in range(m):
         nxt[k, :first[k]] = np.nan
         nxt[k, last[k] + 1:] = np.nan
+    steep = rng.random(m) < 0.1
+    nxt[steep] = 0.35 + rng.uniform(0.2, 0.6, (steep.sum(), 1)) * (grid[None, :] - 0.2)  # many cells offsets
     holes = rng.random(m) < 0.1
     nxt[holes, n // 2] = np.nan  # a feasible set in two parts: no shift
     cost = rng.uniform(0.0, 2.0, m)
