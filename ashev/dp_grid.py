@@ -110,20 +110,47 @@ def _control_value(J_row, index, weight, digits, k, strides, corners, wts):
     return _multilinear(J_row, index.shape[0], corners, base, strides, wts)
 
 
+@njit(cache=True, inline="always")
+def _gathered_row(low, high, cells, weights, w0, ck, out, n1):
+    """One row of :func:`backward_rows_2d` with its second state's cells gathered."""
+    for i1 in range(n1):
+        j1 = cells[i1]
+        j = np.uint64(max(j1, 0))  # unsigned: numba drops its negative-index wrap
+        w1 = weights[i1]
+        c00, c01 = (1.0 - w0) * (1.0 - w1), (1.0 - w0) * w1
+        c10, c11 = w0 * (1.0 - w1), w0 * w1
+        u00 = low[j] if c00 > 0.0 else 0.0
+        u01 = low[j + np.uint64(1)] if c01 > 0.0 else 0.0
+        u10 = high[j] if c10 > 0.0 else 0.0
+        u11 = high[j + np.uint64(1)] if c11 > 0.0 else 0.0
+        worst = max(max(u00, u01), max(u10, u11)) if j1 >= 0 else BIG
+        total = 0.0
+        total += c00 * u00
+        total += c01 * u01
+        total += c10 * u10
+        total += c11 * u11
+        value = BIG if worst >= LIMIT else ck + total
+        b = out[i1]
+        out[i1] = value if value < b else b
+
+
 @njit(cache=True)
 def backward_rows_2d(J_next, index_t, weight_t, n, cost, next_discrete, change, J_out, r_start, r_stop):
     """:func:`backward_step` for two states, over the rows ``[r_start, r_stop)`` of the first
     state's grid; ``index_t``/``weight_t`` hold the cells by control, ``(2, m, points)``.
 
     Controls are outermost, so that a control's row of the first state fixes two rows of the
-    cost-to-go, and the second state's cells are walked contiguously in a loop with no branch:
-    a corner with no weight adds nothing, and one that is used and infeasible makes the point
-    infeasible, as in :func:`_multilinear` (which adds the corners in another order).
+    cost-to-go. Its second state's cells are its points' indices plus a few offsets (the
+    state moves by nearly one amount): one pass of contiguous slices per offset, with no
+    branch, vectorises where a gather does not. A corner with no weight adds nothing, and one
+    that is used and infeasible makes the point infeasible (float selects, not boolean logic),
+    as in :func:`_multilinear`, which adds the corners in another order.
     """
     G = J_out.shape[0]
     n1 = n[1]
     m = cost.shape[0]
     best = np.empty((r_stop - r_start) * n1)
+    offsets = np.empty(n1, dtype=np.int64)  # a control's second-state cell less the point's index
     for g in range(G):
         best[:] = BIG
         for k in range(m):
@@ -134,6 +161,13 @@ def backward_rows_2d(J_next, index_t, weight_t, n, cost, next_discrete, change, 
             J = J_next[gn]
             cells = index_t[1, k]
             weights = weight_t[1, k]
+            o_low, o_high = n1, -n1
+            for i1 in range(n1):
+                j1 = cells[i1]
+                o = j1 - i1 if j1 >= 0 else -4 * n1  # off the grid: no pass uses it
+                offsets[i1] = o
+                o_low = min(o_low, o) if j1 >= 0 else o_low
+                o_high = max(o_high, o) if j1 >= 0 else o_high
             for i0 in range(r_start, r_stop):
                 j0 = index_t[0, k, i0]
                 if j0 < 0:
@@ -142,27 +176,38 @@ def backward_rows_2d(J_next, index_t, weight_t, n, cost, next_discrete, change, 
                 low = J[j0 * n1:(j0 + 1) * n1]  # slices indexed from 0: no negative-index wrap
                 high = J[(j0 + 1) * n1:(j0 + 2) * n1]
                 out = best[(i0 - r_start) * n1:(i0 - r_start + 1) * n1]
-                for i1 in range(n1):
-                    j1 = cells[i1]
-                    j = np.uint64(max(j1, 0))
-                    w1 = weights[i1]
-                    c00, c01 = (1.0 - w0) * (1.0 - w1), (1.0 - w0) * w1
-                    c10, c11 = w0 * (1.0 - w1), w0 * w1
-                    # The corners in use (an unused one counts 0); the worst says if one is
-                    # infeasible (as floats: a float max vectorises where boolean logic did not).
-                    u00 = low[j] if c00 > 0.0 else 0.0
-                    u01 = low[j + np.uint64(1)] if c01 > 0.0 else 0.0
-                    u10 = high[j] if c10 > 0.0 else 0.0
-                    u11 = high[j + np.uint64(1)] if c11 > 0.0 else 0.0
-                    worst = max(max(u00, u01), max(u10, u11)) if j1 >= 0 else BIG
-                    total = 0.0
-                    total += c00 * u00
-                    total += c01 * u01
-                    total += c10 * u10
-                    total += c11 * u11
-                    value = BIG if worst >= LIMIT else ck + total
-                    b = out[i1]
-                    out[i1] = value if value < b else b
+                if o_high - o_low > 8:  # a second state that moves by many amounts: gather
+                    _gathered_row(low, high, cells, weights, w0, ck, out, n1)
+                    continue
+                for o in range(o_low, o_high + 1):  # a pass of contiguous slices per offset
+                    qa = max(0, -o)
+                    qb = min(n1, n1 - 1 - o)
+                    if qb <= qa:
+                        continue
+                    l0 = low[qa + o:qb + o]
+                    l1 = low[qa + o + 1:qb + o + 1]
+                    h0 = high[qa + o:qb + o]
+                    h1 = high[qa + o + 1:qb + o + 1]
+                    ws = weights[qa:qb]
+                    offs = offsets[qa:qb]
+                    run = out[qa:qb]
+                    for p in range(qb - qa):
+                        w1 = ws[p]
+                        c00, c01 = (1.0 - w0) * (1.0 - w1), (1.0 - w0) * w1
+                        c10, c11 = w0 * (1.0 - w1), w0 * w1
+                        u00 = l0[p] if c00 > 0.0 else 0.0
+                        u01 = l1[p] if c01 > 0.0 else 0.0
+                        u10 = h0[p] if c10 > 0.0 else 0.0
+                        u11 = h1[p] if c11 > 0.0 else 0.0
+                        worst = max(max(u00, u01), max(u10, u11)) if offs[p] == o else BIG
+                        total = 0.0
+                        total += c00 * u00
+                        total += c01 * u01
+                        total += c10 * u10
+                        total += c11 * u11
+                        value = BIG if worst >= LIMIT else ck + total
+                        b = run[p]
+                        run[p] = value if value < b else b
         for q in range((r_stop - r_start) * n1):
             v = best[q]
             J_out[g, r_start * n1 + q] = v if v < LIMIT else BIG

@@ -149,6 +149,9 @@ def test_the_two_state_row_kernel_equals_the_general_kernel(seed):
     J[rng.random(J.shape) < 0.3] = dp_grid.BIG
     index = np.stack([rng.integers(-1, n[d] - 1, (points, m)) for d in range(2)])
     index[1, 7:] = -1  # the second state has 7 grid values: rows beyond it are unused
+    for k in range(m // 2):  # the usual case: the second state moves by nearly one amount (few offsets)
+        near = np.arange(7) + rng.integers(-2, 2) + (np.arange(7) >= rng.integers(0, 7))
+        index[1, :7, k] = np.where(near > 5, -1, np.maximum(near, -1))
     weight = rng.uniform(0.0, 1.0, (2, points, m))
     weight[rng.random(weight.shape) < 0.25] = 0.0
     weight[rng.random(weight.shape) < 0.1] = 1.0
