@@ -56,23 +56,20 @@ def cell_positions(next_state, x0, h, n, index, weight):
     D, points, m = next_state.shape
     for d in range(D):
         last = n[d] - 1
+        low, high, top = -SNAP, last + SNAP, float(last)
+        origin, step = x0[d], h[d]
         for i in range(min(points, n[d])):
-            for k in range(m):
-                x = next_state[d, i, k]
-                t = (x - x0[d]) / h[d]
-                if not (t >= -SNAP and t <= last + SNAP):  # also catches NaN
-                    index[d, i, k] = -1
-                    weight[d, i, k] = 0.0
-                    continue
-                t = min(max(t, 0.0), float(last))
+            xs, cells, weights = next_state[d, i], index[d, i], weight[d, i]
+            for k in range(m):  # no branch (NaN fails the test): it vectorises
+                t = (xs[k] - origin) / step
+                on_grid = (t >= low) & (t <= high)
+                t = min(max(t, 0.0), top) if on_grid else 0.0
                 j = min(int(t), last - 1)
                 w = t - j
-                if w < SNAP:
-                    w = 0.0
-                elif w > 1.0 - SNAP:
-                    w = 1.0
-                index[d, i, k] = j
-                weight[d, i, k] = w
+                w = 0.0 if w < SNAP else w
+                w = 1.0 if w > 1.0 - SNAP else w
+                cells[k] = j if on_grid else -1
+                weights[k] = w if on_grid else 0.0
 
 
 @njit(cache=True, inline="always")
