@@ -28,7 +28,7 @@ BIG = 1e30
 LIMIT = 1e20
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def interpolate(J, g, x, x0, h, inv_h, n, lbx, lbJ, ubx, ubJ):
     """Cost-to-go of discrete state ``g`` at continuous state ``x`` (``BIG`` if infeasible).
 
@@ -188,7 +188,7 @@ def prune_dominated(next_state, cost, order, lo, hi, keep, best, best_state):
         keep[k] = useful
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _first_at_least(a, b, x0, h, d, lo, i_min):
     """First i in [a, b) with x0 + i h + d >= lo and i >= i_min (b if none): the test rises with i."""
     a = min(max(a, i_min), b)
@@ -201,7 +201,7 @@ def _first_at_least(a, b, x0, h, d, lo, i_min):
     return a
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _first_above(a, b, x0, h, d, hi, i_end):
     """First i in [a, b) with x0 + i h + d > hi or i >= i_end (b if none)."""
     b = min(b, i_end) if i_end > a else a
