@@ -108,25 +108,32 @@ def _control_value(J_row, index, weight, digits, k, strides, corners, wts):
 
 
 @njit(cache=True, inline="always")
+def _bilinear_value(v00, v01, v10, v11, w0, w1, ck, usable):
+    """``ck`` plus the bilinear value of the four corners at weights ``w0``/``w1``; BIG if a
+    corner in use (weight > 0) is infeasible, or if not ``usable``. Float selects, no branch."""
+    c00, c01 = (1.0 - w0) * (1.0 - w1), (1.0 - w0) * w1
+    c10, c11 = w0 * (1.0 - w1), w0 * w1
+    u00 = v00 if c00 > 0.0 else 0.0  # a corner with no weight adds nothing
+    u01 = v01 if c01 > 0.0 else 0.0
+    u10 = v10 if c10 > 0.0 else 0.0
+    u11 = v11 if c11 > 0.0 else 0.0
+    worst = max(max(u00, u01), max(u10, u11)) if usable else BIG
+    total = 0.0
+    total += c00 * u00
+    total += c01 * u01
+    total += c10 * u10
+    total += c11 * u11
+    return BIG if worst >= LIMIT else ck + total
+
+
+@njit(cache=True, inline="always")
 def _gathered_row(low, high, cells, weights, w0, ck, out, n1):
     """One row of :func:`backward_rows_2d` with its second state's cells gathered."""
     for i1 in range(n1):
         j1 = cells[i1]
         j = np.uint64(max(j1, 0))  # unsigned: numba drops its negative-index wrap
-        w1 = weights[i1]
-        c00, c01 = (1.0 - w0) * (1.0 - w1), (1.0 - w0) * w1
-        c10, c11 = w0 * (1.0 - w1), w0 * w1
-        u00 = low[j] if c00 > 0.0 else 0.0
-        u01 = low[j + np.uint64(1)] if c01 > 0.0 else 0.0
-        u10 = high[j] if c10 > 0.0 else 0.0
-        u11 = high[j + np.uint64(1)] if c11 > 0.0 else 0.0
-        worst = max(max(u00, u01), max(u10, u11)) if j1 >= 0 else BIG
-        total = 0.0
-        total += c00 * u00
-        total += c01 * u01
-        total += c10 * u10
-        total += c11 * u11
-        value = BIG if worst >= LIMIT else ck + total
+        value = _bilinear_value(low[j], low[j + np.uint64(1)], high[j], high[j + np.uint64(1)], w0, weights[i1], ck,
+                                j1 >= 0)
         b = out[i1]
         out[i1] = value if value < b else b
 
@@ -189,20 +196,7 @@ def backward_rows_2d(J_next, index_t, weight_t, n, cost, next_discrete, change, 
                     offs = offsets[qa:qb]
                     run = out[qa:qb]
                     for p in range(qb - qa):
-                        w1 = ws[p]
-                        c00, c01 = (1.0 - w0) * (1.0 - w1), (1.0 - w0) * w1
-                        c10, c11 = w0 * (1.0 - w1), w0 * w1
-                        u00 = l0[p] if c00 > 0.0 else 0.0
-                        u01 = l1[p] if c01 > 0.0 else 0.0
-                        u10 = h0[p] if c10 > 0.0 else 0.0
-                        u11 = h1[p] if c11 > 0.0 else 0.0
-                        worst = max(max(u00, u01), max(u10, u11)) if offs[p] == o else BIG
-                        total = 0.0
-                        total += c00 * u00
-                        total += c01 * u01
-                        total += c10 * u10
-                        total += c11 * u11
-                        value = BIG if worst >= LIMIT else ck + total
+                        value = _bilinear_value(l0[p], l1[p], h0[p], h1[p], w0, ws[p], ck, offs[p] == o)
                         b = run[p]
                         run[p] = value if value < b else b
         for q in range((r_stop - r_start) * n1):
