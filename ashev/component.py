@@ -259,8 +259,8 @@ class State:
     in a form that spares the dynamic programme its controls x grid table of next states,
     where the change of state depends on the inputs alone. ``energy_j_per_unit`` is the
     energy a unit change of the state stores, used to price a missed target in fuel (thesis
-    eq. 6.2). ``tolerance``, if given, is the state's
-    own half-width of the terminal window (in its unit), in place of the programme's default.
+    eq. 6.2). ``tolerance``, if given, is the state's own half-width of the terminal window
+    (in its unit), in place of the programme's default.
 
     A discrete state may cost to change: ``change_cost(from_value, to_value)`` is the cost (in
     the unit of the stage costs) of a step that moves the state between two of its choices (an

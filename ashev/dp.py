@@ -24,12 +24,6 @@ import numpy as np
 
 from . import dp_kernel
 from .dp_grid import PARALLEL_STEP_WORK, GridProblem, parallel_chunks
-
-# The one-state kernels' threads pay only in a much longer programme than the grid's: their
-# loops vectorise, so a step is short beside a thread's start. Here (2 cores) the 2001-point
-# HWFET programme with the engine's on/off state (572 million discrete states x grid points x
-# controls) took 0.81-1.12 s serial in five runs, 0.95-3.26 s on threads in five.
-PARALLEL_RUN_WORK = 4_000_000_000
 from .dp_problem import (  # noqa: F401  (the programme's shared parts, importable from here too)
     DiscreteSpace, DPOptions, DPSolution, StateSpec, Step, _inputs, all_state_specs, change_cost_steps, change_costs,
     change_matrix, factorise, factorised_backward, next_discrete, prepare_steps, state_specs,
@@ -39,6 +33,12 @@ from .table import LookupTable
 
 BIG = dp_kernel.BIG
 LIMIT = dp_kernel.LIMIT
+
+# The one-state kernels' threads pay only in a much longer programme than the grid's: their
+# loops vectorise, so a step is short beside a thread's start. Here (2 cores) the 2001-point
+# HWFET programme with the engine's on/off state (572 million discrete states x grid points x
+# controls) took 0.81-1.12 s serial in five runs, 0.95-3.26 s on threads in five.
+PARALLEL_RUN_WORK = 4_000_000_000
 
 
 class Problem:

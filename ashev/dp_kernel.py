@@ -221,17 +221,19 @@ def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, nex
 
     ``next_state[k, i]``: continuous state after control ``k`` from grid point ``i``, NaN
     where the control is infeasible there (controls by row, so that the inner loop walks
-    memory contiguously); it may have no columns where every control is a shift (below). ``next_discrete[gi, k]``: next discrete state from discrete state
-    ``gi``, -1 if not allowed; ``change[gi, g2]`` is the cost of moving between the two (an engine
-    start, a gear shift). ``lbx``/``ubx`` bound the feasible range of each slice (the
-    grid's ends when it has no boundary line) and ``lbJ``/``ubJ`` are the costs there.
+    memory contiguously); it may have no columns where every control is a shift (below).
+    ``next_discrete[gi, k]``: next discrete state from discrete state ``gi``, -1 if not
+    allowed; ``change[gi, g2]`` is the cost of moving between the two (an engine start, a gear
+    shift). ``lbx``/``ubx`` bound the feasible range of each slice (the grid's ends when it has
+    no boundary line) and ``lbJ``/``ubJ`` are the costs there.
 
     It computes the grid points ``[i0, i1)``: the whole grid, or one thread's block in
-    :func:`backward_step_parallel`. Controls that move every state of ``grid[first[k]:last[k] + 1]``
-    by one constant ``shift[k]`` (found by :func:`classify_shifts`, or given by the state's
-    owner: then ``next_state`` is not read for them) take the shift loop; the others take plain grid interpolation, and the few states that land in a
-    cell holding a boundary line, or past a bound by rounding only, take a second pass through
-    :func:`interpolate`.
+    :func:`backward_step_parallel`. Controls that move every state of
+    ``grid[first[k]:last[k] + 1]`` by one constant ``shift[k]`` (found by
+    :func:`classify_shifts`, or given by the state's owner: then ``next_state`` is not read for
+    them) take the shift loop; the others take plain grid interpolation, and the few states
+    that land in a cell holding a boundary line, or past a bound by rounding only, take a
+    second pass through :func:`interpolate`.
     """
     G, n = J_out.shape
     M = cost.shape[0]
@@ -371,7 +373,7 @@ def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, nex
 def backward_step_parallel(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, next_discrete, change, J_out,
                            shift, first, last, chunks):
     """:func:`backward_step` over ``chunks`` blocks of grid points on numba's threads. Only
-    large steps take it (see ``PARALLEL_WORK`` in :mod:`ashev.dp`): a thread's start costs
+    large steps of long programmes take it (``PARALLEL_RUN_WORK`` in :mod:`ashev.dp`): a thread's start costs
     more than a small step, and its compilation (once per installation) more than a short run."""
     n = J_out.shape[1]
     for c in prange(chunks):
@@ -438,8 +440,6 @@ def _warm_up() -> None:
     shift, first, last = np.zeros(1), np.zeros(1, dtype=np.int64), np.full(1, 2, dtype=np.int64)
     classify_shifts(rows, grid, shift, first, last)
     backward_step(J, *bound, 0.0, 1.0, grid, rows, cost, moves, change, np.empty((1, 3)), shift, first, last, 0, 3)
-    backward_step(J, *bound, 0.0, 1.0, grid, np.empty((1, 0)), cost, moves, change, np.empty((1, 3)), shift, first, last,
-                  0, 3)
     points = np.zeros((1, 1))
     points.flags.writeable = False  # as the forward pass passes them
     evaluate_points(J, *bound, 0.0, 1.0, 0, points, cost, moves, change, np.empty(1), np.empty(1, dtype=np.int64))
