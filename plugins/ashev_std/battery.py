@@ -29,7 +29,7 @@ from pydantic import Field, model_validator
 from ashev import (INPUT, OUTPUT, Component, ComponentParameters, EnergyTerm, Limit, Port, State, hookimpl,
                    port_power)
 
-from .battery_kernels import _pack_properties, _soc_pairs, _soc_table
+from .battery_kernels import _pack_properties, _soc_pairs, _soc_table, fixed_voltage_changes
 
 
 class BatteryParameters(ComponentParameters):
@@ -186,8 +186,8 @@ class Battery(Component):
         """``transition_nominal`` on the programme's state grid as one change per control: at
         a fixed voltage the change of SOC depends on the power alone, and each power limit
         rises with the SOC and then falls (or only one of them), so each power is feasible
-        over one run of SOC. The same arithmetic as ``_soc_table``: the same next states to
-        the bit. ``None`` for a pack whose limits have more than one peak."""
+        over one run of SOC. The change is ``_soc_table``'s own formula
+        (``_fixed_voltage_change``): the same next states to the bit. ``None`` for a pack whose limits have more than one peak."""
         grid = np.asarray(grid, dtype=float)
         props = self._properties(grid)
         power = np.asarray(current, dtype=float) * np.asarray(voltage, dtype=float)
@@ -196,10 +196,9 @@ class Battery(Component):
         if discharge is None or charge is None:
             return None
         p = self.parameters
-        q = np.where(power > 0, power / p.inverter_efficiency, power * p.inverter_efficiency)
-        cell_current = q / p.nominal_voltage_v
-        per_ah = float(dt_s) / (3600.0 * self.capacity_ah())
-        change = np.where(cell_current < 0, p.coulombic_efficiency, 1.0) * cell_current * per_ah
+        change = np.empty(power.size)
+        fixed_voltage_changes(np.ascontiguousarray(power), float(dt_s), p.inverter_efficiency, p.coulombic_efficiency,
+                              self.capacity_ah(), float(p.nominal_voltage_v), change)
         return -change, np.maximum(discharge[0], charge[0]), np.minimum(discharge[1], charge[1])
 
     def energy(self, series, dt_s, *, variant=None):

@@ -10,6 +10,24 @@ import numpy as np
 from numba import njit
 
 
+@njit(cache=True, inline="always")
+def _fixed_voltage_change(p, eta_inv, eta_c, per_ah, voltage):
+    """The change of SOC at a fixed cell voltage for a bus power ``p`` (the thesis's
+    simplification): one formula for the table, the pairs and the shift form, so that they
+    agree to the bit."""
+    q = p / eta_inv if p > 0 else p * eta_inv
+    current = q / voltage
+    return (eta_c if current < 0 else 1.0) * current * per_ah
+
+
+@njit(cache=True)
+def fixed_voltage_changes(power, dt_s, eta_inv, eta_c, capacity_ah, voltage, out):
+    """``_fixed_voltage_change`` for every bus power (``Battery.shift_nominal``)."""
+    per_ah = dt_s / (3600.0 * capacity_ah)
+    for k in range(power.shape[0]):
+        out[k] = _fixed_voltage_change(power[k], eta_inv, eta_c, per_ah, voltage)
+
+
 @njit(cache=True)
 def _soc_table(soc, voc, rd, rc, p_dis, p_chg, power, dt_s, eta_inv, eta_c, capacity_ah, fixed_voltage, out):
     """``soc_change`` for every (power, state of charge) pair; the same arithmetic, compiled.
@@ -29,8 +47,7 @@ def _soc_table(soc, voc, rd, rc, p_dis, p_chg, power, dt_s, eta_inv, eta_c, capa
         q = p / eta_inv if p > 0 else p * eta_inv
         row = out[k]
         if fixed_voltage > 0:
-            current = q / fixed_voltage
-            change = (eta_c if current < 0 else 1.0) * current * per_ah
+            change = _fixed_voltage_change(p, eta_inv, eta_c, per_ah, fixed_voltage)
             for i in range(n):
                 row[i] = soc[i] - change if (p <= p_dis[i]) & (-p <= p_chg[i]) else np.nan
         elif q < 0:
@@ -82,21 +99,22 @@ def _soc_pairs(soc, power, props, dt_s, eta_inv, eta_c, capacity_ah, fixed_volta
         if not (p <= p_dis and -p <= p_chg):
             out[i] = np.nan
             continue
-        q = p / eta_inv if p > 0 else p * eta_inv
         if fixed_voltage > 0:
-            current = q / fixed_voltage
-        else:
-            r = rc if q < 0 else rd
-            disc = voc * voc - 4.0 * r * q
-            if disc < 0:
-                out[i] = np.nan
-                continue
-            current = (voc - math.sqrt(disc)) / (2.0 * r)
+            out[i] = soc[i] - _fixed_voltage_change(p, eta_inv, eta_c, per_ah, fixed_voltage)
+            continue
+        q = p / eta_inv if p > 0 else p * eta_inv
+        r = rc if q < 0 else rd
+        disc = voc * voc - 4.0 * r * q
+        if disc < 0:
+            out[i] = np.nan
+            continue
+        current = (voc - math.sqrt(disc)) / (2.0 * r)
         out[i] = soc[i] - (eta_c if current < 0 else 1.0) * current * per_ah
 
 
 def compile_kernels() -> None:
-    """The three compiled functions, once each on two points (the types of a run's calls)."""
+    """The three compiled functions a run uses, once each on two points (the types of its calls;
+    ``fixed_voltage_changes`` serves only the fixed-voltage variant, which compiles it itself)."""
     soc, power = np.array([0.5, 0.6]), np.array([1.0, -1.0])
     props = np.empty((5, 2))
     _pack_properties(soc, soc.copy(), np.ones(2), np.ones(2), np.ones(2), 0.5, 2.0, 0.9, props)
