@@ -256,13 +256,19 @@ def parallel_chunks(steps, discrete_states: int, points: int, run_work: int = PA
     return min(max(1, points // 256), 2 * numba.get_num_threads()) if work >= run_work else 1
 
 
-def backward(J_next, index, weight, n, strides, cost, next_discrete, change, J_out, chunks=1) -> None:
+def by_control(index, weight):
+    """Cells and weights ``(D, points, m)`` as the two-state kernel reads them: by control."""
+    return np.ascontiguousarray(index.transpose(0, 2, 1)), np.ascontiguousarray(weight.transpose(0, 2, 1))
+
+
+def backward(J_next, index, weight, n, strides, cost, next_discrete, change, J_out, chunks=1, *,
+             controls_first=False) -> None:
     """One backward step, in ``chunks`` blocks on numba's threads (:func:`parallel_chunks`)
-    where the step is large enough to pay for them."""
+    where the step is large enough to pay for them. ``index``/``weight`` are ``(D, points,
+    m)``, or for two states already :func:`by_control` (``controls_first``)."""
     parallel = chunks > 1 and J_out.size * cost.size >= PARALLEL_STEP_WORK
     if n.shape[0] == 2:
-        index_t = np.ascontiguousarray(index.transpose(0, 2, 1))  # cells by control
-        weight_t = np.ascontiguousarray(weight.transpose(0, 2, 1))
+        index_t, weight_t = (index, weight) if controls_first else by_control(index, weight)
         if parallel:
             backward_rows_2d_parallel(J_next, index_t, weight_t, n, cost, next_discrete, change, J_out,
                                       min(chunks, int(n[0])))
@@ -392,12 +398,16 @@ class GridProblem:
         """As :meth:`ashev.dp.Problem._backward_factorised`: each control once, for the discrete
         state it leads to, then the cheapest allowed move from every present state."""
         no_change = np.zeros((1, J_out.shape[0]))
+        two = len(self.conts) == 2
+        if two:  # by control once for the step, not once per next discrete state
+            index, weight = by_control(index, weight)
 
         def best_over(chosen, g2):
             row = np.empty((1, J_out.shape[1]))
-            backward(J_next, np.ascontiguousarray(index[:, :, chosen]), np.ascontiguousarray(weight[:, :, chosen]),
-                     self.n, self.strides, np.ascontiguousarray(cost[chosen]),
-                     np.full((1, chosen.size), g2, dtype=np.int64), no_change, row, chunks)
+            part = (index[:, chosen], weight[:, chosen]) if two else (index[:, :, chosen], weight[:, :, chosen])
+            backward(J_next, *(np.ascontiguousarray(a) for a in part), self.n, self.strides,
+                     np.ascontiguousarray(cost[chosen]), np.full((1, chosen.size), g2, dtype=np.int64), no_change,
+                     row, chunks, controls_first=two)
             return row[0]
 
         factorised_backward(split, self.change, J_out, best_over)
