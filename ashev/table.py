@@ -27,7 +27,12 @@ from .component import Control, dotted_name
 from .errors import InputError
 from .model import OK, Model
 
-BLOCK_ENTRIES = 1 << 18  # entries (steps x combinations) evaluated at once
+# Entries (steps x combinations) evaluated at once. A model's evaluation makes some hundred
+# temporaries per block: at 2**15 entries (256 kB each) they stay in a core's cache, where 2**18
+# spilled to memory. Table builds of 11 thesis designs, two benchmarks at once as a screen's two
+# workers (`python benchmarks/bench_table_blocks.py --stage ...`): PNGV 0.48 s against 0.83 s at
+# 2**18, PNGV + HWFET 3.8 against 8.0 s.
+BLOCK_ENTRIES = 1 << 15
 
 
 @dataclass

@@ -1,0 +1,88 @@
+"""Lookup-table build time by evaluation block size (``ashev.table.BLOCK_ENTRIES``), on the
+thesis study's designs at one stage's settings.
+
+A table is evaluated in blocks of whole steps of about ``BLOCK_ENTRIES`` entries (steps x
+control combinations); every model variable is a temporary of the block's size. Too large a
+block spills the temporaries from the cores' caches to memory, too small a one pays numpy's
+per-call overhead once more per block. The designs: every fourth of the recorded top 20
+(``thesis_top20.json``, at their sizes) and six genomes of the space drawn with a fixed seed (at
+unit sizes). The sizes are interleaved over ``--repeat`` rounds and each design's fastest
+build is kept, so that the machine's drift falls on every size alike. Printed per size:
+
+    block=<entries> total_s=<sum over the designs> ratio=<total / the default's total>
+
+    python benchmarks/bench_table_blocks.py [--stage pngv] [--sizes 16384,32768,65536,262144] [--repeat 3]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import time
+from pathlib import Path
+
+from machine_load import load
+
+import ashev.table as table_module
+from ashev.assembly import assemble
+from ashev.cycles import load_cycle
+from ashev.genome import topology_dict
+from ashev.runner import with_points
+from ashev.screening import load_plan, stage_task, task_topology
+from ashev.table import build_table, topology_grid_settings
+
+RANKING = Path(__file__).with_name("thesis_top20.json")
+
+
+def designs(plan, stage):
+    """(model, control grids) of the benchmark's designs at the stage's settings."""
+    top = json.loads(RANKING.read_text())["top"]
+    chosen = [(d["genome"], d["scales"]) for d in top[::4]]
+    chosen += [(g, {}) for g in random.Random(2).sample(plan.genomes, 6)]
+    found = []
+    for genome, scales in chosen:
+        spec = topology_dict(plan.space, genome)
+        sizes = {v: scales.get(v, 1.0) for v in stage.vars if v in spec["instances"]}
+        model = assemble(task_topology(stage_task(spec, sizes, stage, f"bench:{genome}")))
+        if model.status == "ok":
+            found.append((genome, model, with_points(model, topology_grid_settings(model, skip_unknown=True), None)))
+    return found
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--stage", default="pngv", help="a stage of the thesis plan (us06, pngv, pngv_hwfet)")
+    parser.add_argument("--sizes", default="16384,32768,65536,262144")
+    parser.add_argument("--repeat", type=int, default=3)
+    args = parser.parse_args()
+
+    plan = load_plan("thesis")
+    stage = next(s for s in plan.spec.stages if s.name == args.stage)
+    cycle = load_cycle(stage.cycle)
+    cases = designs(plan, stage)
+    default = table_module.BLOCK_ENTRIES
+    sizes = sorted({int(s) for s in args.sizes.split(",")} | {default})
+    widths = [build_table(model, cycle, grids).combinations.shape[0] for _, model, grids in cases]  # warm-up
+    print(f"stage={stage.name} cycle={stage.cycle} designs={len(cases)} combinations={widths} default={default} "
+          f"[{load()}]")
+    fastest = {size: [float("inf")] * len(cases) for size in sizes}
+    try:
+        for _ in range(args.repeat):
+            for size in sizes:
+                table_module.BLOCK_ENTRIES = size
+                for j, (_, model, grids) in enumerate(cases):
+                    start = time.perf_counter()
+                    build_table(model, cycle, grids)
+                    fastest[size][j] = min(fastest[size][j], time.perf_counter() - start)
+    finally:
+        table_module.BLOCK_ENTRIES = default
+    base = sum(fastest[default])
+    for size in sizes:
+        total = sum(fastest[size])
+        print(f"block={size} total_s={total:.3f} ratio={total / base:.2f}" + (" (default)" if size == default else ""))
+    print(f"[{load()}]")
+
+
+if __name__ == "__main__":
+    main()
