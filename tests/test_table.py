@@ -275,3 +275,24 @@ def test_a_stale_or_foreign_hint_changes_nothing():
     foreign = FeasibilityHint()
     foreign.witnesses = np.full((trace.speed_m_per_s.size, FeasibilityHint.PER_STEP), table.n_combinations)
     assert missing_steps(model, trace, grids, foreign) is None
+
+
+def test_the_table_is_the_same_whatever_its_evaluation_blocks(monkeypatch):
+    """Blocks of whole steps, evaluated one at a time, give the table one block of every step
+    gives: blocks that end inside the mode groups, a last short block, and one step per block."""
+    import ashev.table as table_module
+
+    model = ashev.assemble(ashev.load_topology("powersplit"))
+    cycle = load_cycle("us06_segment")
+    whole = build_table(model, cycle)
+    assert whole.steps * whole.combinations.shape[0] < 1 << 22
+    for entries in (1 << 22, 7 * whole.combinations.shape[0] + 5, 1):
+        monkeypatch.setattr(table_module, "BLOCK_ENTRIES", entries)
+        table = build_table(model, cycle)
+        assert np.array_equal(table.feasible, whole.feasible)
+        for name, costs in whole.costs.items():
+            assert np.array_equal(table.costs[name], costs, equal_nan=True)
+        for state, inputs in whole.state_inputs.items():
+            for name, values in inputs.items():
+                assert np.array_equal(table.state_inputs[state][name], values, equal_nan=True)
+        assert table.limit_failures == whole.limit_failures
