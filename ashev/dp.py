@@ -103,16 +103,19 @@ class Problem:
 
     # -- boundary lines ---------------------------------------------------------------------
     def _preimages(self, step: Step, targets: np.ndarray, ks: np.ndarray) -> np.ndarray:
-        """States from which control ``ks[j]`` lands on ``targets[j]`` (fixed-point iteration)."""
+        """States from which control ``ks[j]`` lands on ``targets[j]`` (fixed-point iteration).
+        A point stops moving once it has converged, so that its preimage is the same whatever
+        else is asked in the same call."""
         x = np.clip(targets.copy(), self.grid[0], self.grid[-1])
         inputs = [a[ks] for a in step.inputs]
         tolerance = 1e-12 + 1e-10 * np.abs(targets)
         for _ in range(10):  # the change of state depends weakly on the state: a few rounds do
             nxt = np.asarray(self.cont.transition(x, self.dt, *inputs), dtype=float)
             residual = targets - nxt
-            if not np.any(np.abs(residual) > tolerance):  # converged (NaN: infeasible, stays NaN)
+            moving = np.abs(residual) > tolerance  # False for NaN: infeasible, stays NaN
+            if not np.any(moving):
                 break
-            x = x + residual
+            x = np.where(moving, x + residual, x)
         return np.where(np.abs(residual) <= tolerance, x, np.nan)
 
     def _evaluate(self, step, nd, gi, points, J, bounds):
@@ -130,17 +133,22 @@ class Problem:
         Where the feasible grid points of a slice stop short of the grid's end, the exact edge
         of the feasible region lies in the cell beyond: it is the preimage, under one of the
         controls, of the edge at step t+1. Each candidate is evaluated exactly; the outermost
-        feasible one becomes the boundary line.
+        feasible one becomes the boundary line. The preimages of every slice and side are
+        found in one call of the transition, and each slice's outermost candidates of both
+        sides are evaluated together: the calls, not their sizes, were the cost.
         """
         bounds = self.open_bounds(J_t)
         G, n = J_t.shape
-        if self.cont is None or step.combos.size == 0:
-            return bounds
+        if self.cont is None or step.combos.size == 0 or (np.all(J_t[:, 0] < LIMIT) and np.all(J_t[:, -1] < LIMIT)):
+            return bounds  # every slice feasible at both ends of the grid: no edge inside it
         lbx_n, _, ubx_n, _ = bounds_next
+        edges: dict[bool, np.ndarray] = {}  # step t+1's edge of every slice, by side, once asked
+        wanted = []  # (slice, low side, the cell the edge lies in, controls, their targets)
         for gi in range(G):
             finite = np.flatnonzero(J_t[gi] < LIMIT)
             if finite.size == 0:
                 bounds[0, gi], bounds[2, gi] = self.grid[-1], self.grid[0]  # empty until shown otherwise
+            allowed = np.flatnonzero(nd[gi] >= 0)
             for low in (True, False):
                 if finite.size:
                     f = finite[0] if low else finite[-1]
@@ -152,26 +160,37 @@ class Problem:
                     bounds[1 if low else 3, gi] = J_t[gi, f]
                 else:
                     region = (self.grid[0], self.grid[-1])
-                ks = np.flatnonzero(nd[gi] >= 0)
-                if ks.size == 0:
-                    continue
-                edges = np.array([_edge(J_next[g], self.grid, lbx_n[g], ubx_n[g], low=low)
-                                  for g in range(J_next.shape[0])])
-                targets = edges[nd[gi, ks]]
+                if low not in edges:
+                    edges[low] = np.array([_edge(J_next[g], self.grid, lbx_n[g], ubx_n[g], low=low)
+                                           for g in range(J_next.shape[0])])
+                targets = edges[low][nd[gi, allowed]]
                 ok = np.isfinite(targets)
-                ks, targets = ks[ok], targets[ok]
-                if ks.size == 0:
-                    continue
-                points = self._preimages(step, targets, ks)
-                points = points[np.isfinite(points) & (points > region[0]) & (points < region[1])]
-                if points.size == 0:
-                    continue
+                if np.any(ok):
+                    wanted.append((gi, low, region, allowed[ok], targets[ok]))
+        if not wanted:
+            return bounds
+        found = self._preimages(step, np.concatenate([w[4] for w in wanted]), np.concatenate([w[3] for w in wanted]))
+        candidates: dict[int, list] = {}  # slice -> [(low side, its candidates outermost first)]
+        start = 0
+        for gi, low, region, ks, _ in wanted:
+            points = found[start:start + ks.size]
+            start += ks.size
+            points = points[np.isfinite(points) & (points > region[0]) & (points < region[1])]
+            if points.size:
                 points = np.unique(points)
-                if not low:
-                    points = points[::-1]
-                # The outermost feasible candidate: usually the outermost one, so candidates are
-                # evaluated outside-in in growing batches rather than all at once.
-                done, batch = 0, 1
+                candidates.setdefault(gi, []).append((low, points if low else points[::-1]))
+        for gi, sides in candidates.items():
+            # The outermost feasible candidate: usually the outermost one, so both sides'
+            # outermost are evaluated first, together, then the rest outside-in in growing
+            # batches rather than all at once.
+            values, _ = self._evaluate(step, nd, gi, np.array([points[0] for _, points in sides]), J_next,
+                                       bounds_next)
+            for (low, points), value in zip(sides, values):
+                if value < LIMIT:
+                    bounds[0 if low else 2, gi] = points[0]
+                    bounds[1 if low else 3, gi] = value
+                    continue
+                done, batch = 1, 4
                 while done < points.size:
                     chunk = points[done:done + batch]
                     values, _ = self._evaluate(step, nd, gi, chunk, J_next, bounds_next)
