@@ -19,7 +19,7 @@ import os
 import sys
 import time
 from collections import OrderedDict
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures import FIRST_COMPLETED, CancelledError, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Any, Literal
@@ -305,24 +305,88 @@ ELSEWHERE_POLL_S = 0.05  # how often a screen looks for the results another scre
 
 # -- executors --------------------------------------------------------------------------------
 class LocalExecutor:
-    """A process pool with one compute thread per worker."""
+    """Worker processes with one compute thread each, every evaluation of a topology sent
+    where it went before when that worker is free.
+
+    A worker keeps what a topology's first evaluation builds: its solved equations, their
+    generated code and its feasibility hint (some 90 ms of a first evaluation against 20-40 ms
+    for a later one on the US06 stage here). A shared queue sent a topology's evaluations to
+    whichever worker was free, so each worker built nearly every topology once. Each worker is
+    a one-process pool, and a free worker takes the oldest waiting evaluation of a topology it
+    has evaluated, else of one no worker has, else the oldest. The order changes no result: a
+    search asks for its points in its own order, whoever evaluates them.
+    """
 
     def __init__(self, workers: int):
         import multiprocessing
+        import threading
 
+        context = multiprocessing.get_context("spawn")
         self.capacity = workers
-        self.pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
-                                        initializer=_init_worker)
+        self.pools = [ProcessPoolExecutor(max_workers=1, mp_context=context, initializer=_init_worker)
+                      for _ in range(workers)]
+        self.busy = [False] * workers
+        self.owner: dict[str, int] = {}  # topology key -> the worker that evaluated it first
+        self.waiting: list[tuple[str, dict, Future]] = []
+        self.lock = threading.Lock()  # the pools' threads hand out the next task as they finish one
 
     def submit(self, task):
-        return self.pool.submit(evaluate_point, task)
+        future = Future()
+        key = json.dumps({k: v for k, v in task.items() if k not in ("scales", "label")}, sort_keys=True, default=str)
+        with self.lock:
+            self.waiting.append((key, task, future))
+            self._dispatch()
+        return future
+
+    def _next_for(self, worker: int) -> int:
+        fresh = None
+        for j, (key, _, _) in enumerate(self.waiting):
+            owner = self.owner.get(key)
+            if owner == worker:
+                return j
+            if owner is None and fresh is None:
+                fresh = j
+        return 0 if fresh is None else fresh
+
+    def _dispatch(self) -> None:
+        """Give every free worker a waiting task (the lock is held)."""
+        for worker, pool in enumerate(self.pools):
+            while not self.busy[worker] and self.waiting:
+                key, task, future = self.waiting.pop(self._next_for(worker))
+                if not future.set_running_or_notify_cancel():
+                    continue
+                self.owner.setdefault(key, worker)
+                try:
+                    inner = pool.submit(evaluate_point, task)
+                except Exception as exc:  # a broken pool (its process died): this task fails with it
+                    future.set_exception(exc)
+                    continue
+                self.busy[worker] = True
+                inner.add_done_callback(lambda inner, worker=worker, future=future: self._finished(worker, future,
+                                                                                                   inner))
+
+    def _finished(self, worker: int, future: Future, inner: Future) -> None:
+        with self.lock:
+            self.busy[worker] = False
+            self._dispatch()
+        if inner.cancelled():  # only as the pools shut down
+            future.set_exception(CancelledError())
+        elif inner.exception() is not None:
+            future.set_exception(inner.exception())
+        else:
+            future.set_result(inner.result())
 
     def wait(self, futures, timeout=None):
         done, _ = wait(futures, timeout=timeout, return_when=FIRST_COMPLETED)
         return done
 
     def close(self):
-        self.pool.shutdown(cancel_futures=True)
+        with self.lock:
+            waiting, self.waiting = self.waiting, []
+        for _, _, future in waiting:
+            future.cancel()
+        for pool in self.pools:
+            pool.shutdown(cancel_futures=True)
 
 
 class DaskExecutor:

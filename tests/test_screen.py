@@ -233,3 +233,23 @@ def test_size_command_prints_optimum_score_and_evaluations(capsys):
     assert int(out[2].split()[1]) >= 1 + 1  # the start and at least one poll point
     assert main([*argv, "--complete-poll"]) == 0
     assert capsys.readouterr().out.splitlines()[2].startswith("evaluations: ")
+
+
+def test_a_free_local_worker_takes_a_topology_it_has_evaluated_first():
+    """The local pool's order of choice: the oldest waiting task of a topology this worker
+    evaluated first, else of a topology no worker has had, else the oldest of all."""
+    from ashev.screening import LocalExecutor
+
+    executor = LocalExecutor(2)
+    try:
+        executor.owner = {"a": 0, "b": 1}
+        executor.waiting = [("b", {}, None), ("c", {}, None), ("a", {}, None), ("a", {}, None)]
+        assert executor._next_for(0) == 2
+        assert executor._next_for(1) == 0
+        executor.waiting = [("b", {}, None), ("c", {}, None)]
+        assert executor._next_for(0) == 1
+        executor.waiting = [("b", {}, None), ("b", {}, None)]
+        assert executor._next_for(0) == 0
+    finally:
+        executor.waiting = []
+        executor.close()
