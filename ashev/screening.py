@@ -196,7 +196,32 @@ def evaluate_on_cluster(task: dict[str, Any]) -> dict[str, Any]:
     processes on 2 cores: 45 s and 194 s with numba's default threads, against 4.6 s with
     ``NUMBA_NUM_THREADS=1`` exported by hand."""
     _init_worker()
+    _heap_for_arrays()
     return evaluate_point(task)
+
+
+_HEAP_SET: list[bool] = []
+
+
+def _heap_for_arrays() -> None:
+    """glibc's heap as a process has it by default, once per worker process. Dask's nanny starts
+    its workers with ``MALLOC_TRIM_THRESHOLD_=65536``, and setting that also stops glibc from
+    raising its mmap threshold as large blocks are freed: every array above 128 kB (a lookup
+    table's block holds some hundred of them) was then mapped and faulted in afresh. This sets
+    the two thresholds where glibc's own adjustment tops out (32 MB, trimming above twice that).
+    The thesis's stage 1 on two loopback workers: 955 evaluations in its first two minutes
+    before, 2,260 after (the local pool: 5,038); one worker's lookup tables 67 -> 27 ms."""
+    if _HEAP_SET or not sys.platform.startswith("linux"):
+        return
+    _HEAP_SET.append(True)
+    import ctypes
+
+    try:
+        libc = ctypes.CDLL("libc.so.6")
+        libc.mallopt(-3, 32 * 1024 * 1024)  # M_MMAP_THRESHOLD
+        libc.mallopt(-1, 64 * 1024 * 1024)  # M_TRIM_THRESHOLD
+    except (OSError, AttributeError):  # not glibc: its defaults stand
+        pass
 
 
 def task_topology(task: dict[str, Any]):
@@ -261,12 +286,17 @@ _HINTS: "OrderedDict[str, Any]" = OrderedDict()  # this process's feasibility hi
 HINTS_KEPT = 256  # topologies whose hints a worker keeps (a few kB each)
 
 
+def topology_key(task: dict[str, Any]) -> str:
+    """What a task's evaluations share at every scale: its topology, cycle and grids."""
+    return json.dumps({k: v for k, v in task.items() if k not in ("scales", "label")}, sort_keys=True, default=str)
+
+
 def _feasibility_hint(task: dict[str, Any]):
     """The hint this worker has for the task's topology, cycle and grids at other scales: the
     feasible controls of its earlier evaluations (it speeds up, and changes no result)."""
     from .table import FeasibilityHint
 
-    key = json.dumps({k: v for k, v in task.items() if k not in ("scales", "label")}, sort_keys=True, default=str)
+    key = topology_key(task)
     if key in _HINTS:
         _HINTS.move_to_end(key)
     else:
@@ -332,7 +362,7 @@ class LocalExecutor:
 
     def submit(self, task):
         future = Future()
-        key = json.dumps({k: v for k, v in task.items() if k not in ("scales", "label")}, sort_keys=True, default=str)
+        key = topology_key(task)
         with self.lock:
             self.waiting.append((key, task, future))
             self._dispatch()
@@ -390,7 +420,9 @@ class LocalExecutor:
 
 
 class DaskExecutor:
-    """The same work on a Dask distributed cluster."""
+    """The same work on a Dask distributed cluster. (Sending a topology's evaluations to one
+    worker, as the local pool does, as a loose restriction gave 2,260 evaluations of the thesis's
+    stage 1 in two minutes on two loopback workers against 2,359 without: not kept.)"""
 
     def __init__(self, address):
         from distributed import Client
