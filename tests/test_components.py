@@ -84,6 +84,32 @@ def test_closed_throttle_drag_is_an_unfuelled_mode():
     assert float(plain.fuel_rate(0.0, 300.0)) == 0.0
 
 
+@pytest.mark.parametrize("drag", [True, False])
+def test_engine_fuel_rate_is_scipys_bilinear_map_where_fuelled(drag):
+    """The compiled fuel rate against scipy's ``RegularGridInterpolator`` on the same map, with
+    numpy's masks: at random points inside and beyond the map's axes, on cell edges and corners,
+    at zero and negative torque and speed, and NaN (not fuelled: 0)."""
+    from scipy.interpolate import RegularGridInterpolator
+
+    engine = entry("engine_57kw", scale=1.3, closed_throttle_drag=drag)
+    m = engine.map
+    reference = RegularGridInterpolator((m.speeds, m.torques), m.fuel, method="linear")
+    rng = np.random.default_rng(4)
+    speed = np.concatenate([rng.uniform(-50.0, 1.2 * m.max_speed, 4000), m.speeds, np.repeat(m.speeds[3], 3),
+                            [0.0, m.max_speed, np.nan, 300.0]])
+    torque = np.concatenate([rng.uniform(-60.0, 1.5 * 1.3 * m.max_map_torque, 4000), 1.3 * m.torques[:m.speeds.size],
+                             1.3 * m.torques[[0, 5, -1]], [50.0, 80.0, 60.0, np.nan]])
+    points = np.stack([np.clip(speed, m.min_speed, m.max_speed),
+                       np.clip(torque / 1.3, 0.0, m.max_map_torque)], axis=-1)
+    with np.errstate(invalid="ignore"):
+        expected = np.where(((torque >= 0) if drag else (torque > 0)) & (speed > 0),
+                            1.3 * reference(np.where(np.isnan(points), points[:1], points)), 0.0)
+    assert np.allclose(engine.fuel_rate(torque, speed), expected, rtol=1e-14, atol=0.0)
+    grid = engine.fuel_rate(torque[:50, None], speed[None, :7])  # broadcast, as the table's blocks
+    assert grid.shape == (50, 7)
+    assert np.array_equal(grid, engine.fuel_rate(np.repeat(torque[:50], 7), np.tile(speed[:7], 50)).reshape(50, 7))
+
+
 # -- electric machines -------------------------------------------------------------------
 @pytest.mark.parametrize("name", machines())
 def test_fit_rule(name):

@@ -2,9 +2,9 @@
 
 One rotational port. Its torque and speed are the preferred control candidates after a gear
 (the thesis's driver list, eq. 4.23). The fuel rate is an explicit output: bilinear
-interpolation of the fuel map (scipy), scaled so that BSFC is unchanged at corresponding
-points (``mdot'(tau, omega) = S * mdot(tau / S, omega)``). No fuel is burnt at zero torque
-(thesis). Full-load torque is the cubic fit of eq. 3.8, times ``S``.
+interpolation of the fuel map (compiled, as scipy's), scaled so that BSFC is unchanged at
+corresponding points (``mdot'(tau, omega) = S * mdot(tau / S, omega)``). No fuel is burnt at
+zero torque (thesis). Full-load torque is the cubic fit of eq. 3.8, times ``S``.
 
 As an engine runs in a car (``closed_throttle_drag: true``) it has two modes: ``fuelled``
 (torque >= 0; fuelled idle costs fuel at zero torque) and ``unfuelled`` (torque = the
@@ -37,11 +37,12 @@ from functools import cached_property
 
 import numpy as np
 from pydantic import ConfigDict, Field, model_validator
-from scipy.interpolate import RegularGridInterpolator
 
 from ashev import (INFO, INPUT, OUTPUT, Component, ComponentParameters, Control, Cost, EnergyTerm, InputModel, Limit, Output,
                    Port, State, hookimpl)
 
+from . import engine_kernels
+from .machine_kernels import flat
 from .tables import RPM, Curve, check_grid, fit_quality
 
 
@@ -126,15 +127,11 @@ class EngineMap:
         grid_torques = np.concatenate([[0.0], torques])
         grid_fuel = np.column_stack([zero_row, fuel])
         self.max_map_torque = float(grid_torques[-1])
-        self.interpolator = RegularGridInterpolator((speeds, grid_torques), grid_fuel, method="linear")
-        self.speeds, self.torques, self.fuel = speeds, grid_torques, grid_fuel
-
-    def fuel_rate(self, torque: np.ndarray, speed: np.ndarray) -> np.ndarray:
-        torque, speed = np.broadcast_arrays(np.asarray(torque, float), np.asarray(speed, float))
-        points = np.stack(
-            [np.clip(speed, self.min_speed, self.max_speed), np.clip(torque, 0.0, self.max_map_torque)], axis=-1
-        )
-        return self.interpolator(points.reshape(-1, 2)).reshape(torque.shape)
+        # The bilinear map (engine_kernels.fuel_rate) on these axes: contiguous float arrays,
+        # the kernel's one argument type.
+        self.speeds = np.ascontiguousarray(speeds, dtype=float)
+        self.torques = np.ascontiguousarray(grid_torques, dtype=float)
+        self.fuel = np.ascontiguousarray(grid_fuel, dtype=float)
 
     def full_load(self, speed: np.ndarray) -> np.ndarray:
         speed = np.asarray(speed, dtype=float)
@@ -183,11 +180,15 @@ class Engine(Component):
         return (torque > 0) & (speed > 0)
 
     def fuel_rate(self, torque, speed):
-        """Fuel mass flow [g/s]: ``S * mdot(torque / S, speed)``, zero unless fuelled."""
-        torque = np.asarray(torque, dtype=float)
-        speed = np.asarray(speed, dtype=float)
-        rate = self.scale * self.map.fuel_rate(torque / self.scale, speed)
-        return np.where(self.fuelled(torque, speed), rate, 0.0)
+        """Fuel mass flow [g/s]: ``S * mdot(torque / S, speed)``, zero unless fuelled; ``mdot``
+        bilinear in the map (as scipy's ``RegularGridInterpolator``), its inputs held to the
+        map's axes. Compiled (``engine_kernels``)."""
+        shape = np.broadcast_shapes(np.shape(torque), np.shape(speed))
+        out = np.empty(shape)
+        m = self.map
+        engine_kernels.fuel_rate(flat(torque, shape), flat(speed, shape), self.scale,
+                                 self.parameters.closed_throttle_drag, m.speeds, m.torques, m.fuel, out.reshape(-1))
+        return out
 
     def on(self, torque, speed):
         return self.fuelled(torque, speed).astype(float)
