@@ -121,7 +121,10 @@ class Problem:
     def _evaluate(self, step, nd, gi, points, J, bounds):
         values = np.empty(points.size)
         args = np.empty(points.size, dtype=np.int64)
-        nxt = np.ascontiguousarray(self.next_continuous(step, points))
+        # Contiguous and read-only whatever the transition returned (a broadcast is read-only,
+        # a copy not): as the forward pass's, the one array type evaluate_points is compiled for.
+        nxt = np.ascontiguousarray(self.next_continuous(step, points)).view()
+        nxt.flags.writeable = False
         lbx, lbJ, ubx, ubJ = bounds
         dp_kernel.evaluate_points(J, lbx, lbJ, ubx, ubJ, self.x0, self.h, gi, nxt, step.cost, nd, self.change, values,
                                   args)

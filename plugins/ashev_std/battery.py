@@ -151,22 +151,31 @@ class Battery(Component):
                    p.inverter_efficiency, p.coulombic_efficiency, self.capacity_ah(), voltage, out)
         return out.reshape(soc_b.shape)
 
+    @property
+    def _pack_tables(self) -> tuple:
+        """The pack's tables and voltage limits as ``_pack_properties`` takes them: made once
+        per scale, not at each of the dynamic programme's small calls (its boundary lines'
+        preimages)."""
+        known = self.__dict__.get("_pack_tables_at")
+        if known is None or known[0] != self.scale:
+            p = self.parameters
+            n = p.modules_in_series
+            known = self.__dict__["_pack_tables_at"] = (self.scale, (
+                np.asarray(p.soc, dtype=float), n * np.asarray(p.module_ocv_v, dtype=float),
+                n * np.asarray(p.module_discharge_resistance_ohm, dtype=float) / self.scale,
+                n * np.asarray(p.module_charge_resistance_ohm, dtype=float) / self.scale,
+                p.module_min_voltage_v * n, p.module_max_voltage_v * n))
+        return known[1]
+
     def _properties(self, soc: np.ndarray) -> np.ndarray:
         """OCV, resistances and power limits at each ``soc`` (the last large grid is kept)."""
         if soc.size >= 64:  # a state grid, asked for again at every step; not a handful of points
-            key = (soc.size, float(soc[0]), float(soc[-1]))
+            key = (soc.size, float(soc[0]), float(soc[-1]), self.scale)
             cache = self.__dict__.setdefault("_grid_cache", {})
             if key in cache and np.array_equal(cache[key][0], soc):
                 return cache[key][1]
-        p = self.parameters
-        n = p.modules_in_series
         out = np.empty((5, soc.size))
-        _pack_properties(
-            soc, np.asarray(p.soc, dtype=float), n * np.asarray(p.module_ocv_v, dtype=float),
-            n * np.asarray(p.module_discharge_resistance_ohm, dtype=float) / self.scale,
-            n * np.asarray(p.module_charge_resistance_ohm, dtype=float) / self.scale,
-            p.module_min_voltage_v * n, p.module_max_voltage_v * n, p.inverter_efficiency, out,
-        )
+        _pack_properties(soc, *self._pack_tables, self.parameters.inverter_efficiency, out)
         if soc.size >= 64:
             if len(cache) > 8:
                 cache.clear()
