@@ -186,9 +186,9 @@ class Problem:
             # The outermost feasible candidate: usually the outermost one, so both sides'
             # outermost are evaluated first, together, then the rest outside-in in growing
             # batches rather than all at once.
-            values, _ = self._evaluate(step, nd, gi, np.array([points[0] for _, points in sides]), J_next,
-                                       bounds_next)
-            for (low, points), value in zip(sides, values):
+            outermost, _ = self._evaluate(step, nd, gi, np.array([points[0] for _, points in sides]), J_next,
+                                          bounds_next)
+            for (low, points), value in zip(sides, outermost):
                 if value < LIMIT:
                     bounds[0 if low else 2, gi] = points[0]
                     bounds[1 if low else 3, gi] = value
@@ -196,12 +196,12 @@ class Problem:
                 done, batch = 1, 4
                 while done < points.size:
                     chunk = points[done:done + batch]
-                    values, _ = self._evaluate(step, nd, gi, chunk, J_next, bounds_next)
-                    feasible = np.flatnonzero(values < LIMIT)
+                    chunk_values, _ = self._evaluate(step, nd, gi, chunk, J_next, bounds_next)
+                    feasible = np.flatnonzero(chunk_values < LIMIT)
                     if feasible.size:
                         j = feasible[0]
                         bounds[0 if low else 2, gi] = chunk[j]
-                        bounds[1 if low else 3, gi] = values[j]
+                        bounds[1 if low else 3, gi] = chunk_values[j]
                         break
                     done, batch = done + batch, batch * 4
         return bounds
