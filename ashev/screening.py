@@ -20,6 +20,7 @@ import sys
 import time
 from collections import OrderedDict
 from concurrent.futures import FIRST_COMPLETED, CancelledError, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Any, Literal
@@ -388,7 +389,7 @@ class LocalExecutor:
                 self.owner.setdefault(key, worker)
                 try:
                     inner = pool.submit(evaluate_point, task)
-                except Exception as exc:  # a broken pool (its process died): this task fails with it
+                except (BrokenProcessPool, RuntimeError) as exc:  # its process died, or it shut down
                     future.set_exception(exc)
                     continue
                 self.busy[worker] = True

@@ -102,8 +102,11 @@ def test_engine_fuel_rate_is_scipys_bilinear_map_where_fuelled(drag):
     points = np.stack([np.clip(speed, m.min_speed, m.max_speed),
                        np.clip(torque / 1.3, 0.0, m.max_map_torque)], axis=-1)
     with np.errstate(invalid="ignore"):
-        expected = np.where(((torque >= 0) if drag else (torque > 0)) & (speed > 0),
-                            1.3 * reference(np.where(np.isnan(points), points[:1], points)), 0.0)
+        fuelled = ((torque >= 0) if drag else (torque > 0)) & (speed > 0)
+        expected = np.where(fuelled, 1.3 * reference(np.where(np.isnan(points), points[:1], points)), 0.0)
+    # The kernel's fuelled test is a compiled twin of Engine.fuelled (the engine's "on" output):
+    # both follow the one rule.
+    assert np.array_equal(engine.fuelled(torque, speed), fuelled)
     assert np.allclose(engine.fuel_rate(torque, speed), expected, rtol=1e-14, atol=0.0)
     grid = engine.fuel_rate(torque[:50, None], speed[None, :7])  # broadcast, as the table's blocks
     assert grid.shape == (50, 7)

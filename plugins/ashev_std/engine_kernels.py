@@ -9,7 +9,6 @@ values equal scipy's (``tests/test_components.py`` compares them).
 
 from __future__ import annotations
 
-import numpy as np
 from numba import njit
 
 
@@ -30,8 +29,9 @@ def _cell(axis, x):
 @njit(cache=True)
 def fuel_rate(torque, speed, scale, closed_throttle_drag, speeds, torques, fuel, out):
     """``Engine.fuel_rate`` over flat arrays into ``out``: ``scale * map(torque / scale,
-    speed)`` where the engine is fuelled (``torque >= 0`` with closed-throttle drag, else
-    ``> 0``, and ``speed > 0``), else 0; the map's inputs held to its axes as ``np.clip``."""
+    speed)`` where the engine is fuelled (``Engine.fuelled``'s rule, compiled: ``torque >= 0``
+    with closed-throttle drag, else ``> 0``, and ``speed > 0``), else 0; the map's inputs held
+    to its axes as ``np.clip``."""
     last_speed, last_torque = speeds[speeds.shape[0] - 1], torques[torques.shape[0] - 1]
     for k in range(out.size):
         t, w = torque[k], speed[k]
