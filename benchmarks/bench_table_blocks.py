@@ -50,11 +50,27 @@ def designs(plan, stage):
     return found
 
 
+def positive(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"{value} is not positive")
+    return value
+
+
+def sizes_list(text: str) -> list[int]:
+    return [positive(part) for part in text.split(",")]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--stage", default="pngv", help="a stage of the thesis plan (us06, pngv, pngv_hwfet)")
-    parser.add_argument("--sizes", default="16384,32768,65536,262144")
-    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--stage", default="pngv", choices=("us06", "pngv", "pngv_hwfet"),
+                        help="a stage of the thesis plan")
+    parser.add_argument("--sizes", type=sizes_list, default=sizes_list("16384,32768,65536,262144"),
+                        help="block sizes in entries, comma-separated")
+    parser.add_argument("--repeat", type=positive, default=3)
     args = parser.parse_args()
 
     plan = load_plan("thesis")
@@ -62,7 +78,7 @@ def main() -> None:
     cycle = load_cycle(stage.cycle)
     cases = designs(plan, stage)
     default = table_module.BLOCK_ENTRIES
-    sizes = sorted({int(s) for s in args.sizes.split(",")} | {default})
+    sizes = sorted(set(args.sizes) | {default})
     widths = [build_table(model, cycle, grids).combinations.shape[0] for _, model, grids in cases]  # warm-up
     print(f"stage={stage.name} cycle={stage.cycle} designs={len(cases)} combinations={widths} default={default} "
           f"[{load()}]")
