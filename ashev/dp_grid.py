@@ -19,6 +19,7 @@ The single-state programme (:mod:`ashev.dp`) stays the fast path for one continu
 
 from __future__ import annotations
 
+import mmap
 import time
 
 import numpy as np
@@ -42,6 +43,7 @@ BIG = dp_kernel.BIG
 LIMIT = dp_kernel.LIMIT
 SNAP = 1e-9  # landing this close to a grid point (in cells) counts as on it
 WINDOW_PENALTY = 100.0
+HUGE_PAGES_FROM = 64 << 20  # bytes: a cost-to-go this large asks for huge pages
 
 
 @njit(cache=True)
@@ -70,6 +72,31 @@ def cell_positions(next_state, x0, h, n, index, weight):
                 w = 1.0 if w > 1.0 - SNAP else w
                 cells[k] = j if on_grid else -1
                 weights[k] = w if on_grid else 0.0
+
+
+@njit(cache=True)
+def cell_positions_by_control(next_state_t, x0, h, n, index_t, weight_t):
+    """:func:`cell_positions` of next states held by control, ``next_state_t[d, k, i]``, into
+    ``index_t``/``weight_t`` of that layout (the two-state kernels'); grid values beyond
+    ``n[d]`` are left as they are. The same arithmetic, written out again: a shared helper
+    returning the pair kept the loop from vectorising (ten times slower)."""
+    D, m, points = next_state_t.shape
+    for d in range(D):
+        last = n[d] - 1
+        low, high, top = -SNAP, last + SNAP, float(last)
+        origin, step = x0[d], h[d]
+        for k in range(m):
+            xs, cells, weights = next_state_t[d, k], index_t[d, k], weight_t[d, k]
+            for i in range(min(points, n[d])):
+                t = (xs[i] - origin) / step
+                on_grid = (t >= low) & (t <= high)
+                t = min(max(t, 0.0), top) if on_grid else 0.0
+                j = min(int(t), last - 1)
+                w = t - j
+                w = 0.0 if w < SNAP else w
+                w = 1.0 if w > 1.0 - SNAP else w
+                cells[i] = j if on_grid else -1
+                weights[i] = w if on_grid else 0.0
 
 
 @njit(cache=True, inline="always")
@@ -138,70 +165,112 @@ def _gathered_row(low, high, cells, weights, w0, ck, out, n1):
         out[i1] = value if value < b else b
 
 
+@njit(cache=True, inline="always")
+def _control_rows(J, index_t, weight_t, k, ck, n1, r_start, r_stop, best, runs):
+    """Control ``k`` (cost ``ck``, to the cost-to-go ``J``) into ``best``, the running minimum
+    over the first state's rows ``[r_start, r_stop)``: the body of the two-state kernels.
+
+    A control's row of the first state fixes two rows of the cost-to-go. Its second state's
+    cells are its points' indices plus an offset that changes at a few points only (the state
+    moves by nearly one amount): each run of points with one offset is one pass of contiguous
+    slices, with no branch, which vectorises where a gather does not, and each point is
+    evaluated once. ``runs`` (3 x n1, scratch) holds the runs' starts, ends and offsets. A
+    corner with no weight adds nothing, and one that is used and infeasible makes the point
+    infeasible (float selects, not boolean logic), as in :func:`_multilinear`, which adds the
+    corners in another order.
+    """
+    cells = index_t[1, k]
+    weights = weight_t[1, k]
+    count = 0
+    i1 = 0
+    while i1 < n1:  # points off the grid are in no run: their minimum stays as it is
+        if cells[i1] < 0:
+            i1 += 1
+            continue
+        o = cells[i1] - i1
+        runs[0, count] = i1
+        i1 += 1
+        while i1 < n1 and cells[i1] >= 0 and cells[i1] - i1 == o:
+            i1 += 1
+        runs[1, count] = i1
+        runs[2, count] = o
+        count += 1
+    if count == 0:
+        return
+    for i0 in range(r_start, r_stop):
+        j0 = index_t[0, k, i0]
+        if j0 < 0:
+            continue
+        w0 = weight_t[0, k, i0]
+        low = J[j0 * n1:(j0 + 1) * n1]  # slices indexed from 0: no negative-index wrap
+        high = J[(j0 + 1) * n1:(j0 + 2) * n1]
+        out = best[(i0 - r_start) * n1:(i0 - r_start + 1) * n1]
+        if count > 8:  # a second state that moves by many amounts: gather
+            _gathered_row(low, high, cells, weights, w0, ck, out, n1)
+            continue
+        for r in range(count):
+            qa, qb, o = runs[0, r], runs[1, r], runs[2, r]
+            l0 = low[qa + o:qb + o]
+            l1 = low[qa + o + 1:qb + o + 1]
+            h0 = high[qa + o:qb + o]
+            h1 = high[qa + o + 1:qb + o + 1]
+            ws = weights[qa:qb]
+            run = out[qa:qb]
+            for p in range(qb - qa):
+                value = _bilinear_value(l0[p], l1[p], h0[p], h1[p], w0, ws[p], ck, True)
+                b = run[p]
+                run[p] = value if value < b else b
+
+
 @njit(cache=True)
 def backward_rows_2d(J_next, index_t, weight_t, n, cost, next_discrete, change, J_out, r_start, r_stop):
     """:func:`backward_step` for two states, over the rows ``[r_start, r_stop)`` of the first
     state's grid; ``index_t``/``weight_t`` hold the cells by control, ``(2, m, points)``.
-
-    Controls are outermost, so that a control's row of the first state fixes two rows of the
-    cost-to-go. Its second state's cells are its points' indices plus a few offsets (the
-    state moves by nearly one amount): one pass of contiguous slices per offset, with no
-    branch, vectorises where a gather does not. A corner with no weight adds nothing, and one
-    that is used and infeasible makes the point infeasible (float selects, not boolean logic),
-    as in :func:`_multilinear`, which adds the corners in another order.
-    """
+    Controls are outermost (:func:`_control_rows`)."""
     G = J_out.shape[0]
     n1 = n[1]
-    m = cost.shape[0]
     best = np.empty((r_stop - r_start) * n1)
-    offsets = np.empty(n1, dtype=np.int64)  # a control's second-state cell less the point's index
+    runs = np.empty((3, n1), dtype=np.int64)  # a control's runs of one offset (see _control_rows)
     for g in range(G):
         best[:] = BIG
-        for k in range(m):
+        for k in range(cost.shape[0]):
             gn = next_discrete[g, k]
-            if gn < 0:
-                continue
-            ck = cost[k] + change[g, gn]
-            J = J_next[gn]
-            cells = index_t[1, k]
-            weights = weight_t[1, k]
-            o_low, o_high = n1, -n1
-            for i1 in range(n1):
-                j1 = cells[i1]
-                o = j1 - i1 if j1 >= 0 else -4 * n1  # off the grid: no pass uses it
-                offsets[i1] = o
-                o_low = min(o_low, o) if j1 >= 0 else o_low
-                o_high = max(o_high, o) if j1 >= 0 else o_high
-            for i0 in range(r_start, r_stop):
-                j0 = index_t[0, k, i0]
-                if j0 < 0:
-                    continue
-                w0 = weight_t[0, k, i0]
-                low = J[j0 * n1:(j0 + 1) * n1]  # slices indexed from 0: no negative-index wrap
-                high = J[(j0 + 1) * n1:(j0 + 2) * n1]
-                out = best[(i0 - r_start) * n1:(i0 - r_start + 1) * n1]
-                if o_high - o_low > 8:  # a second state that moves by many amounts: gather
-                    _gathered_row(low, high, cells, weights, w0, ck, out, n1)
-                    continue
-                for o in range(o_low, o_high + 1):  # a pass of contiguous slices per offset
-                    qa = max(0, -o)
-                    qb = min(n1, n1 - 1 - o)
-                    if qb <= qa:
-                        continue
-                    l0 = low[qa + o:qb + o]
-                    l1 = low[qa + o + 1:qb + o + 1]
-                    h0 = high[qa + o:qb + o]
-                    h1 = high[qa + o + 1:qb + o + 1]
-                    ws = weights[qa:qb]
-                    offs = offsets[qa:qb]
-                    run = out[qa:qb]
-                    for p in range(qb - qa):
-                        value = _bilinear_value(l0[p], l1[p], h0[p], h1[p], w0, ws[p], ck, offs[p] == o)
-                        b = run[p]
-                        run[p] = value if value < b else b
+            if gn >= 0:
+                _control_rows(J_next[gn], index_t, weight_t, k, cost[k] + change[g, gn], n1, r_start, r_stop, best,
+                              runs)
         for q in range((r_stop - r_start) * n1):
             v = best[q]
             J_out[g, r_start * n1 + q] = v if v < LIMIT else BIG
+
+
+@njit(cache=True)
+def factorised_rows_2d(J_next, index_t, weight_t, n, cost, controls, starts, targets, W, r_start, r_stop):
+    """The first part of a factorised two-state step (:func:`ashev.dp_problem.factorise`) in one
+    call, over the first state's rows ``[r_start, r_stop)``: ``W[g2]``, the cheapest over the
+    controls that lead to discrete state ``g2``, for each group ``i`` of
+    ``controls[starts[i]:starts[i + 1]]`` (all to ``targets[i]``)."""
+    n1 = n[1]
+    runs = np.empty((3, n1), dtype=np.int64)
+    best = np.empty((r_stop - r_start) * n1)
+    for group in range(targets.size):
+        best[:] = BIG
+        J = J_next[targets[group]]
+        for q in range(starts[group], starts[group + 1]):
+            k = controls[q]
+            _control_rows(J, index_t, weight_t, k, cost[k], n1, r_start, r_stop, best, runs)
+        row = W[targets[group]]
+        for q in range((r_stop - r_start) * n1):
+            v = best[q]
+            row[r_start * n1 + q] = v if v < LIMIT else BIG
+
+
+@njit(cache=True, parallel=True)
+def factorised_rows_2d_parallel(J_next, index_t, weight_t, n, cost, controls, starts, targets, W, chunks):
+    """:func:`factorised_rows_2d` over ``chunks`` blocks of the first state's rows on numba's threads."""
+    rows = n[0]
+    for c in prange(chunks):
+        factorised_rows_2d(J_next, index_t, weight_t, n, cost, controls, starts, targets, W, c * rows // chunks,
+                           (c + 1) * rows // chunks)
 
 
 @njit(cache=True, parallel=True)
@@ -296,6 +365,22 @@ def best_control(J_next, index, weight, strides, cost, next_discrete, change, g)
     return best, arg
 
 
+def cost_to_go_array(shape: tuple[int, ...]) -> np.ndarray:
+    """An empty float array for the whole programme's cost-to-go, asking the kernel for huge
+    pages where it is large: the backward pass writes each step's slice once, and 4 KiB pages
+    cost a fault each on first write (at 201 x 51 points, ten discrete states and 1,369 steps,
+    1.1 GB: 270,000 faults, about 2 s of the programme's time)."""
+    size = int(np.prod(shape)) * 8
+    if size < HUGE_PAGES_FROM or not hasattr(mmap, "MADV_HUGEPAGE"):
+        return np.empty(shape)
+    buffer = mmap.mmap(-1, size)
+    try:
+        buffer.madvise(mmap.MADV_HUGEPAGE)
+    except OSError:  # a kernel without transparent huge pages: small pages, as np.empty
+        pass
+    return np.frombuffer(buffer, dtype=float).reshape(shape)
+
+
 class GridProblem:
     """A dynamic programme with several continuous states (and any discrete states)."""
 
@@ -331,6 +416,20 @@ class GridProblem:
             x = points[d][:, None]
             out[d, : points[d].size] = np.asarray(spec.transition(x, self.dt, *inputs), dtype=float)
         return out
+
+    def positions_by_control(self, step: Step) -> tuple[np.ndarray, np.ndarray]:
+        """The cells and weights of the step's next states by control, ``(D, m, points)``, as
+        the two-state kernels read them. A transition that returns its table by control (the
+        transpose of ``(points, m)``) is copied once, not transposed twice."""
+        m, P = step.combos.size, int(self.n.max())
+        nxt = np.full((len(self.conts), m, P), np.nan)
+        for d, spec in enumerate(self.conts):
+            inputs = [a[None, :] for a in step.inputs[self.input_slices[d]]]
+            nxt[d, :, :self.n[d]] = np.asarray(spec.transition(self.grids[d][:, None], self.dt, *inputs), dtype=float).T
+        index = np.full(nxt.shape, -1, dtype=np.int64)
+        weight = np.zeros(nxt.shape)
+        cell_positions_by_control(nxt, self.x0, self.h, self.n, index, weight)
+        return index, weight
 
     def next_discrete(self, step: Step) -> np.ndarray:
         return next_discrete(self.disc, self.dt, step)
@@ -370,7 +469,7 @@ class GridProblem:
         T = len(self.steps)
         G, N = self.discrete_values.size, int(np.prod(self.n))
         start = time.perf_counter()
-        J = np.empty((T + 1, G, N))
+        J = cost_to_go_array((T + 1, G, N))
         J[T] = self.terminal(free_end)
         iterator = range(T - 1, -1, -1)
         if self.options.progress:
@@ -378,11 +477,20 @@ class GridProblem:
 
             iterator = tqdm(iterator, total=T, desc="dynamic programme", delay=1.0, leave=False)
         chunks = parallel_chunks(self.steps, G, N)
+        two = len(self.conts) == 2
         for t in iterator:
             step = self.steps[t]
-            index, weight = self.positions(self.next_states(step, self.grids))
             nd = self.next_discrete(step)
             split = factorise(nd) if G > 1 else None
+            if two:  # cells by control, as the two-state kernels read them
+                index, weight = self.positions_by_control(step)
+                if split is None:
+                    backward(J[t + 1], index, weight, self.n, self.strides, step.cost, nd, self.change, J[t], chunks,
+                             controls_first=True)
+                else:
+                    self._factorised_2d(J[t + 1], index, weight, step.cost, split, J[t], chunks)
+                continue
+            index, weight = self.positions(self.next_states(step, self.grids))
             if split is None:
                 backward(J[t + 1], index, weight, self.n, self.strides, step.cost, nd, self.change, J[t], chunks)
             else:
@@ -396,21 +504,35 @@ class GridProblem:
 
     def _backward_factorised(self, J_next, index, weight, cost, split, J_out, chunks) -> None:
         """As :meth:`ashev.dp.Problem._backward_factorised`: each control once, for the discrete
-        state it leads to, then the cheapest allowed move from every present state."""
+        state it leads to, then the cheapest allowed move from every present state (three
+        states or more; two take :meth:`_factorised_2d`)."""
         no_change = np.zeros((1, J_out.shape[0]))
-        two = len(self.conts) == 2
-        if two:  # by control once for the step, not once per next discrete state
-            index, weight = by_control(index, weight)
 
         def best_over(chosen, g2):
             row = np.empty((1, J_out.shape[1]))
-            part = (index[:, chosen], weight[:, chosen]) if two else (index[:, :, chosen], weight[:, :, chosen])
-            backward(J_next, *(np.ascontiguousarray(a) for a in part), self.n, self.strides,
-                     np.ascontiguousarray(cost[chosen]), np.full((1, chosen.size), g2, dtype=np.int64), no_change,
-                     row, chunks, controls_first=two)
+            backward(J_next, np.ascontiguousarray(index[:, :, chosen]), np.ascontiguousarray(weight[:, :, chosen]),
+                     self.n, self.strides, np.ascontiguousarray(cost[chosen]),
+                     np.full((1, chosen.size), g2, dtype=np.int64), no_change, row, chunks)
             return row[0]
 
         factorised_backward(split, self.change, J_out, best_over)
+
+    def _factorised_2d(self, J_next, index_t, weight_t, cost, split, J_out, chunks) -> None:
+        """:meth:`_backward_factorised` for two states in two kernel calls: the controls grouped
+        by the discrete state they lead to (an order, not copies of their cells), every group's
+        cheapest in one call (on numba's threads in a large step), then the cheapest moves."""
+        target, allowed = split
+        used = np.flatnonzero(target >= 0)
+        controls = np.ascontiguousarray(used[np.argsort(target[used], kind="stable")])
+        targets, starts = np.unique(target[controls], return_index=True)
+        starts = np.append(starts, controls.size).astype(np.int64)
+        W = np.full(J_out.shape, BIG)
+        if chunks > 1 and J_out.shape[1] * controls.size >= PARALLEL_STEP_WORK:
+            factorised_rows_2d_parallel(J_next, index_t, weight_t, self.n, cost, controls, starts, targets, W,
+                                        min(chunks, int(self.n[0])))
+        else:
+            factorised_rows_2d(J_next, index_t, weight_t, self.n, cost, controls, starts, targets, W, 0, int(self.n[0]))
+        dp_kernel.cheapest_moves(W, self.change, allowed, J_out)
 
     def _value_at(self, J0, x: np.ndarray, g: int) -> float:
         """Interpolated cost-to-go of the state vector ``x`` in discrete state ``g``."""

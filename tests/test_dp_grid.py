@@ -171,3 +171,49 @@ def test_the_two_state_row_kernel_equals_the_general_kernel(seed):
     for r0, r1 in ((0, 5), (5, 13)):  # as the threads split the rows
         dp_grid.backward_rows_2d(J, index_t, weight_t, n, cost, nd, change, parts, r0, r1)
     np.testing.assert_array_equal(parts, rows)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_factorised_two_state_step_equals_the_plain_one(seed, monkeypatch):
+    # Controls that each lead to one discrete state (a gear), allowed from some present states:
+    # the factorised step (every group's cheapest in one kernel call, serial or by row blocks on
+    # threads, then the cheapest moves) against the plain row kernel over every (present state,
+    # control). The change cost is added in another order: equal to rounding, infeasible at the
+    # same points. Second-state cells mix runs of one offset with points off the grid.
+    from ashev import dp_grid
+    from ashev.dp_problem import factorise
+
+    rng = np.random.default_rng(100 + seed)
+    n = np.array([13, 7], dtype=np.int64)
+    G, m, points = 3, 9, 13
+    J = rng.uniform(0.0, 5.0, (G, 13 * 7))
+    J[rng.random(J.shape) < 0.2] = dp_grid.BIG
+    index = np.stack([rng.integers(-1, n[d] - 1, (points, m)) for d in range(2)])
+    index[1, 7:] = -1
+    for k in range(m):
+        near = np.arange(7) + rng.integers(-2, 2) + (np.arange(7) >= rng.integers(0, 7))
+        near[rng.random(7) < 0.15] = -1
+        index[1, :7, k] = np.where(near > 5, -1, np.maximum(near, -1))
+    weight = rng.uniform(0.0, 1.0, (2, points, m))
+    weight[rng.random(weight.shape) < 0.25] = 0.0
+    weight[rng.random(weight.shape) < 0.1] = 1.0
+    cost = rng.uniform(0.0, 1.0, m)
+    target = rng.integers(-1, G, m)
+    allowed = rng.random((G, G)) < 0.7
+    nd = np.where(allowed[:, np.maximum(target, 0)] & (target >= 0)[None, :], target[None, :], -1)
+    split = factorise(nd)
+    assert split is not None
+    change = rng.uniform(0.0, 0.2, (G, G))
+    index_t = np.ascontiguousarray(index.transpose(0, 2, 1))
+    weight_t = np.ascontiguousarray(weight.transpose(0, 2, 1))
+    plain = np.empty((G, 91))
+    dp_grid.backward_rows_2d(J, index_t, weight_t, n, cost, nd, change, plain, 0, 13)
+    assert (plain < dp_grid.LIMIT).any() and (plain >= dp_grid.LIMIT).any()
+    problem = object.__new__(dp_grid.GridProblem)
+    problem.n, problem.change = n, change
+    monkeypatch.setattr(dp_grid, "PARALLEL_STEP_WORK", 0)  # a small step on threads too
+    for chunks in (1, 3):
+        factorised = np.empty((G, 91))
+        problem._factorised_2d(J, index_t, weight_t, cost, split, factorised, chunks)
+        np.testing.assert_array_equal(factorised >= dp_grid.LIMIT, plain >= dp_grid.LIMIT)
+        np.testing.assert_allclose(factorised, plain, rtol=1e-14, atol=0)
