@@ -161,6 +161,7 @@ class Model:
         self.controls: tuple[str, ...] = (*controls, *self.mode_controls)
         self.drivers: tuple[str, ...] = (*self.exogenous, *self.controls)
         self._bound: dict[tuple[str, ...], Any] = {}
+        self._names: dict[tuple[str, ...], tuple] = {}  # combo -> its drivers', parameters', unknowns' names
 
     # -- introspection ------------------------------------------------------------------
     @property
@@ -310,21 +311,32 @@ class Model:
             if entries.size == 0 or solution.status != OK:
                 continue
             subset = _Gathered(arrays, shape, entries, flat=flat)
-            used = {dotted_name(d): subset[dotted_name(d)] for d in solution.drivers}
+            used = {d: subset[d] for d in self._dotted(combo)[0]}
             yield entries, _Gathered(arrays, shape, entries, self._evaluate_combo(combo, used, params, (entries.size,)),
                                      flat=flat)
 
     def _evaluate_combo(self, combo, arrays, params, shape) -> dict[str, np.ndarray]:
         solution = self.solutions[combo]
-        args = [arrays[dotted_name(d)] for d in solution.drivers]
-        args += [params[dotted_name(p)] for p in solution.parameters]
+        drivers, parameters, unknowns = self._dotted(combo)
+        args = [arrays[d] for d in drivers]
+        args += [params[p] for p in parameters]
         if combo not in self._bound:
             self._bound[combo] = solution.bind(self.topology.instances)
         values = self._bound[combo](*args)
-        result = {dotted_name(d): np.broadcast_to(arrays[dotted_name(d)], shape) for d in solution.drivers}
-        for var, value in zip(solution.unknowns, values):
-            result[dotted_name(var)] = np.broadcast_to(np.asarray(value, dtype=float), shape)
+        result = {d: np.broadcast_to(arrays[d], shape) for d in drivers}
+        for var, value in zip(unknowns, values):
+            result[var] = np.broadcast_to(np.asarray(value, dtype=float), shape)
         return result
+
+    def _dotted(self, combo) -> tuple:
+        """A mode combination's drivers, parameters and unknowns by dotted name, made once: a
+        sympy symbol's name goes through sympy's printer (thousands of calls per table)."""
+        names = self._names.get(combo)
+        if names is None:
+            solution = self.solutions[combo]
+            names = self._names[combo] = tuple(tuple(map(dotted_name, symbols)) for symbols in
+                                               (solution.drivers, solution.parameters, solution.unknowns))
+        return names
 
     def __repr__(self) -> str:
         return f"<Model {self.topology.name!r} {self.status} drivers={list(self.drivers)}>"
