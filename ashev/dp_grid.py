@@ -478,9 +478,10 @@ class GridProblem:
             iterator = tqdm(iterator, total=T, desc="dynamic programme", delay=1.0, leave=False)
         chunks = parallel_chunks(self.steps, G, N)
         two = len(self.conts) == 2
+        next_states: list = [None] * T  # each step's next discrete states, again in the forward pass
         for t in iterator:
             step = self.steps[t]
-            nd = self.next_discrete(step)
+            nd = next_states[t] = self.next_discrete(step)
             split = factorise(nd) if G > 1 else None
             if two:  # cells by control, as the two-state kernels read them
                 index, weight = self.positions_by_control(step)
@@ -497,7 +498,7 @@ class GridProblem:
                 self._backward_factorised(J[t + 1], index, weight, step.cost, split, J[t], chunks)
         backward_s = time.perf_counter() - start
         start = time.perf_counter()
-        solution = self.forward(J, free_end)
+        solution = self.forward(J, free_end, next_states)
         solution.backward_s = backward_s
         solution.forward_s = time.perf_counter() - start
         return solution
@@ -541,7 +542,7 @@ class GridProblem:
         return float(_control_value(J0[g], index, weight, np.zeros(D, dtype=np.int64), 0, self.strides, 1 << D,
                                     np.empty(D)))
 
-    def forward(self, J, free_end: bool = False) -> DPSolution:
+    def forward(self, J, free_end: bool = False, next_states=None) -> DPSolution:
         T = len(self.steps)
         x = np.array([float(spec.initial) for spec in self.conts])
         candidates = range(self.discrete_values.size) if self.disc is None else self.disc.initial_candidates
@@ -554,7 +555,7 @@ class GridProblem:
         missed = []
         switching = 0.0
         for t, step in enumerate(self.steps):
-            nd = self.next_discrete(step)
+            nd = next_states[t] if next_states is not None else self.next_discrete(step)
             nxt = self.next_states(step, [np.array([v]) for v in x])[:, 0, :]  # (D, m)
             if t == T - 1:
                 k = self._last_control(step, nxt, nd[g], free_end, g)
