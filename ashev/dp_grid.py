@@ -46,57 +46,45 @@ WINDOW_PENALTY = 100.0
 HUGE_PAGES_FROM = 64 << 20  # bytes: a cost-to-go this large asks for huge pages
 
 
+@njit(cache=True, inline="always")
+def _row_cells(xs, cells, weights, count, origin, step, last):
+    """Cell and weight of ``xs[:count]``, one contiguous row of next states: the lower grid
+    index (at most ``last - 1``) and the fraction towards the upper one, snapped to 0 or 1
+    within ``SNAP``; index -1 off the grid. No branch (NaN fails the test): it vectorises."""
+    low, high, top = -SNAP, last + SNAP, float(last)
+    for q in range(count):
+        t = (xs[q] - origin) / step
+        on_grid = (t >= low) & (t <= high)
+        t = min(max(t, 0.0), top) if on_grid else 0.0
+        j = min(int(t), last - 1)
+        w = t - j
+        w = 0.0 if w < SNAP else w
+        w = 1.0 if w > 1.0 - SNAP else w
+        cells[q] = j if on_grid else -1
+        weights[q] = w if on_grid else 0.0
+
+
 @njit(cache=True)
 def cell_positions(next_state, x0, h, n, index, weight):
     """Grid cell and weight of every next state ``next_state[d, i, k]`` (state d from its grid
-    value i under control k); index -1 if outside the grid.
-
-    ``index`` is the cell's lower grid index (at most ``n[d] - 2``) and ``weight`` the fraction
-    towards the upper one, snapped to 0 or 1 within ``SNAP``. Controls are the last axis, so
-    that the backward pass reads them contiguously.
-    """
+    value i under control k; see :func:`_row_cells`). Controls are the last axis, so that the
+    backward pass reads them contiguously."""
     D, points, m = next_state.shape
     for d in range(D):
-        last = n[d] - 1
-        low, high, top = -SNAP, last + SNAP, float(last)
-        origin, step = x0[d], h[d]
         for i in range(min(points, n[d])):
-            xs, cells, weights = next_state[d, i], index[d, i], weight[d, i]
-            for k in range(m):  # no branch (NaN fails the test): it vectorises
-                t = (xs[k] - origin) / step
-                on_grid = (t >= low) & (t <= high)
-                t = min(max(t, 0.0), top) if on_grid else 0.0
-                j = min(int(t), last - 1)
-                w = t - j
-                w = 0.0 if w < SNAP else w
-                w = 1.0 if w > 1.0 - SNAP else w
-                cells[k] = j if on_grid else -1
-                weights[k] = w if on_grid else 0.0
+            _row_cells(next_state[d, i], index[d, i], weight[d, i], m, x0[d], h[d], n[d] - 1)
 
 
 @njit(cache=True)
 def cell_positions_by_control(next_state_t, x0, h, n, index_t, weight_t):
     """:func:`cell_positions` of next states held by control, ``next_state_t[d, k, i]``, into
     ``index_t``/``weight_t`` of that layout (the two-state kernels'); grid values beyond
-    ``n[d]`` are left as they are. The same arithmetic, written out again: a shared helper
-    returning the pair kept the loop from vectorising (ten times slower)."""
+    ``n[d]`` are left as they are."""
     D, m, points = next_state_t.shape
     for d in range(D):
-        last = n[d] - 1
-        low, high, top = -SNAP, last + SNAP, float(last)
-        origin, step = x0[d], h[d]
+        count = min(points, n[d])
         for k in range(m):
-            xs, cells, weights = next_state_t[d, k], index_t[d, k], weight_t[d, k]
-            for i in range(min(points, n[d])):
-                t = (xs[i] - origin) / step
-                on_grid = (t >= low) & (t <= high)
-                t = min(max(t, 0.0), top) if on_grid else 0.0
-                j = min(int(t), last - 1)
-                w = t - j
-                w = 0.0 if w < SNAP else w
-                w = 1.0 if w > 1.0 - SNAP else w
-                cells[i] = j if on_grid else -1
-                weights[i] = w if on_grid else 0.0
+            _row_cells(next_state_t[d, k], index_t[d, k], weight_t[d, k], count, x0[d], h[d], n[d] - 1)
 
 
 @njit(cache=True, inline="always")
@@ -369,7 +357,8 @@ def cost_to_go_array(shape: tuple[int, ...]) -> np.ndarray:
     """An empty float array for the whole programme's cost-to-go, asking the kernel for huge
     pages where it is large: the backward pass writes each step's slice once, and 4 KiB pages
     cost a fault each on first write (at 201 x 51 points, ten discrete states and 1,369 steps,
-    1.1 GB: 270,000 faults, about 2 s of the programme's time)."""
+    1.1 GB: 270,000 faults; the step that first wrote each slice took 2.1 s over UDDS in small
+    pages, 1.0 s in huge ones)."""
     size = int(np.prod(shape)) * 8
     if size < HUGE_PAGES_FROM or not hasattr(mmap, "MADV_HUGEPAGE"):
         return np.empty(shape)
@@ -407,25 +396,26 @@ class GridProblem:
             start += len(spec.state.inputs)
 
     # -- transitions ------------------------------------------------------------------------
-    def next_states(self, step: Step, points: list[np.ndarray]) -> np.ndarray:
-        """``out[d, i, k]``: state d's next value from ``points[d][i]`` under control k."""
-        m = step.combos.size
-        out = np.full((len(self.conts), max(p.size for p in points), m), np.nan)
+    def next_states(self, step: Step, points: list[np.ndarray], *, by_control: bool = False) -> np.ndarray:
+        """``out[d, i, k]``: state d's next value from ``points[d][i]`` under control k; with
+        ``by_control``, ``out[d, k, i]``, as the two-state kernels read them (a transition that
+        returns its table by control, the transpose of ``(points, m)``, is then copied once,
+        not transposed twice)."""
+        m, P = step.combos.size, max(p.size for p in points)
+        out = np.full((len(self.conts), m, P) if by_control else (len(self.conts), P, m), np.nan)
         for d, spec in enumerate(self.conts):
             inputs = [a[None, :] for a in step.inputs[self.input_slices[d]]]
-            x = points[d][:, None]
-            out[d, : points[d].size] = np.asarray(spec.transition(x, self.dt, *inputs), dtype=float)
+            value = np.asarray(spec.transition(points[d][:, None], self.dt, *inputs), dtype=float)
+            if by_control:
+                out[d, :, :points[d].size] = value.T
+            else:
+                out[d, :points[d].size] = value
         return out
 
     def positions_by_control(self, step: Step) -> tuple[np.ndarray, np.ndarray]:
-        """The cells and weights of the step's next states by control, ``(D, m, points)``, as
-        the two-state kernels read them. A transition that returns its table by control (the
-        transpose of ``(points, m)``) is copied once, not transposed twice."""
-        m, P = step.combos.size, int(self.n.max())
-        nxt = np.full((len(self.conts), m, P), np.nan)
-        for d, spec in enumerate(self.conts):
-            inputs = [a[None, :] for a in step.inputs[self.input_slices[d]]]
-            nxt[d, :, :self.n[d]] = np.asarray(spec.transition(self.grids[d][:, None], self.dt, *inputs), dtype=float).T
+        """The cells and weights of the step's next states from the grids, by control, ``(D, m,
+        points)``."""
+        nxt = self.next_states(step, self.grids, by_control=True)
         index = np.full(nxt.shape, -1, dtype=np.int64)
         weight = np.zeros(nxt.shape)
         cell_positions_by_control(nxt, self.x0, self.h, self.n, index, weight)
