@@ -293,6 +293,13 @@ class State:
         ``grid[i] + change[k]``, and from every other point it is infeasible (``first > last``:
         from none). It returns ``None`` where some control has no such form (the programme
         then uses the transition), and it agrees with the transition to the bit.
+    ordered_by
+        ``ordered_by(*inputs)``, the inputs as 1-D arrays over the controls: one number per
+        control such that, from every state, the next state never rises as the number rises
+        (as the transition and each variant compute it, to the bit), and the controls feasible
+        from a state are one run of numbers (a battery's terminal power). The dynamic
+        programme then judges most controls dominated from a sample of their next states,
+        before it makes the table of them. ``None``: no such order.
     energy_j_per_unit
         The energy a unit change stores (prices a missed target).
     tolerance
@@ -315,6 +322,7 @@ class State:
     choices: tuple[float, ...] | None = None
     variants: Mapping[str, Callable[..., np.ndarray]] = field(default_factory=dict)
     shifts: Mapping[str | None, Callable[..., tuple | None]] = field(default_factory=dict)
+    ordered_by: Callable[..., np.ndarray] | None = None
     energy_j_per_unit: float | None = None
     tolerance: float | None = None
     change_cost: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None

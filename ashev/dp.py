@@ -40,6 +40,14 @@ LIMIT = dp_kernel.LIMIT
 # controls) took 0.81-1.12 s serial in five runs, 0.95-3.26 s on threads in five.
 PARALLEL_RUN_WORK = 4_000_000_000
 
+# Where the state orders its controls, a step of this many controls or more is first cut by a
+# sample of every KEYED_STRIDE-th one (Problem._keyed_cut). On the PNGV + HWFET table of the
+# thesis's designs (400-1,400 controls per step, a tenth or less of them undominated) a stride
+# of 8 left a fifth to a third of the table of next states to make; on the benchmark's
+# powersplit (170 controls, 44 % undominated) a cut saves nothing.
+KEYED_FROM = 256
+KEYED_STRIDE = 8
+
 
 class Problem:
     """A dynamic programme built from a lookup table."""
@@ -226,8 +234,7 @@ class Problem:
             nd = next_states[t] = self.next_discrete(step)
             split = factorise(nd) if G > 1 else None
             if split is None:
-                self._backward_slice(J[t + 1], bounds[t + 1], self._moves(step), step.cost, nd, self.change, J[t],
-                                     chunks)
+                self._backward_slice(J[t + 1], bounds[t + 1], step, nd, self.change, J[t], chunks)
             else:
                 self._backward_factorised(J[t + 1], bounds[t + 1], step, split, J[t], chunks)
             bounds[t] = self.boundaries(step, nd, J[t], J[t + 1], bounds[t + 1])
@@ -238,17 +245,31 @@ class Problem:
         solution.forward_s = time.perf_counter() - start
         return solution
 
-    def _backward_slice(self, J_next, bounds_next, moves, cost, nd, change, J_out, chunks) -> None:
-        """``J_out`` from the controls ``moves``/``cost``; controls given as a table that lead to
-        one slice only are pruned first where the cost-to-go there never rises with the state.
+    def _backward_slice(self, J_next, bounds_next, step, nd, change, J_out, chunks) -> None:
+        """``J_out`` from the controls of ``step``; controls given as a table that lead to one
+        slice only are pruned first where the cost-to-go there never rises with the state.
         Controls given as shifts are not: the shift loop costs less per point than the pruning
-        (0.24 against 0.65 ns here)."""
+        (0.24 against 0.65 ns here). Where the state orders its controls (``State.ordered_by``)
+        and they are many, a sample of their next states drops most of them before the table
+        of next states is made (:meth:`_keyed_cut`)."""
         lbx, lbJ, ubx, ubJ = bounds_next
-        nxt, shift, first, last = moves
         targets = np.unique(nd[nd >= 0]) if nd.size else np.zeros(0, dtype=np.int64)
-        if shift is None and J_out.shape[0] == 1 and cost.size > 1 and targets.size == 1:
-            g2 = int(targets[0])
-            if dp_kernel.non_increasing(J_next[g2], lbx[g2], ubx[g2], lbJ[g2], ubJ[g2], self.x0, self.h):
+        g2 = int(targets[0]) if targets.size == 1 else -1
+        single = J_out.shape[0] == 1 and step.cost.size > 1 and g2 >= 0
+        falls = None  # whether the cost-to-go of slice g2 never rises (checked when first wanted)
+        if (single and step.cost.size >= KEYED_FROM and self.cont is not None and self.cont.shift is None
+                and self.cont.state.ordered_by is not None):
+            falls = dp_kernel.non_increasing(J_next[g2], lbx[g2], ubx[g2], lbJ[g2], ubJ[g2], self.x0, self.h)
+            kept = self._keyed_cut(step, lbx[g2], ubx[g2]) if falls else None
+            if kept is not None:
+                step = Step(step.combos[kept], step.cost[kept], [a[kept] for a in step.inputs], [])
+                nd = nd[:, kept]
+        nxt, shift, first, last = self._moves(step)
+        cost = step.cost
+        if shift is None and single:
+            if falls is None:
+                falls = dp_kernel.non_increasing(J_next[g2], lbx[g2], ubx[g2], lbJ[g2], ubJ[g2], self.x0, self.h)
+            if falls:
                 keep = self._undominated(nxt, cost, lbx[g2], ubx[g2])
                 if not keep.all():
                     nxt, cost, nd = nxt[keep], cost[keep], nd[:, keep]
@@ -262,6 +283,34 @@ class Problem:
             dp_kernel.backward_step_parallel(*args, chunks)
         else:
             dp_kernel.backward_step(*args, 0, J_out.shape[1])
+
+    def _keyed_cut(self, step: Step, lo: float, hi: float) -> np.ndarray | None:
+        """The controls of ``step`` that may be undominated (indices, ascending), judged from
+        the next states of every ``KEYED_STRIDE``-th control in the state's order, and of
+        every control at the grid points where no sampled one is feasible (see
+        :func:`dp_kernel.keyed_candidates`); ``None`` where the cut would keep most of them, or
+        the next states break the state's declared order."""
+        key = np.asarray(self.cont.state.ordered_by(*step.inputs), dtype=float)
+        order = np.lexsort((step.cost, key))
+        m = order.size
+        sample_at = np.unique(np.r_[np.arange(0, m, KEYED_STRIDE), m - 1])
+        rows = order[sample_at]
+        sample = Step(step.combos[rows], step.cost[rows], [a[rows] for a in step.inputs], [])
+        keep = np.empty(m, dtype=np.bool_)
+        unknown = np.empty(self.grid.size, dtype=np.int64)
+        cost = np.ascontiguousarray(step.cost[order])
+        count = dp_kernel.keyed_candidates(self._moves(sample)[0], sample_at, cost, lo, hi, keep, unknown)
+        if count < 0 or count > 0.2 * self.grid.size:
+            return None
+        if count:
+            points = self.grid[unknown[:count]]
+            columns = self.cont.transition(points[:, None], self.dt, *[a[order][None, :] for a in step.inputs])
+            columns = np.require(np.broadcast_to(np.asarray(columns, dtype=float), (count, m)), requirements=["C"])
+            if not dp_kernel.keyed_columns(columns, cost, lo, hi, keep):
+                return None
+        if np.count_nonzero(keep) > 0.8 * m:
+            return None
+        return np.sort(order[keep])
 
     def _moves(self, step: Step) -> tuple:
         """The step's controls on the grid for the kernels: ``(rows, shift, first, last)``.
@@ -302,8 +351,8 @@ class Problem:
             row = np.empty((1, J_out.shape[1]))
             part = Step(step.combos[chosen], np.ascontiguousarray(step.cost[chosen]), [a[chosen] for a in step.inputs],
                         [])
-            self._backward_slice(J_next, bounds_next, self._moves(part), part.cost,
-                                 np.full((1, chosen.size), g2, dtype=np.int64), no_change, row, chunks)
+            self._backward_slice(J_next, bounds_next, part, np.full((1, chosen.size), g2, dtype=np.int64), no_change,
+                                 row, chunks)
             return row[0]
 
         factorised_backward(split, self.change, J_out, best_over)

@@ -189,6 +189,129 @@ def prune_dominated(next_state, cost, order, lo, hi, keep, best, best_state):
 
 
 @njit(cache=True)
+def keyed_candidates(sample_rows, sample_at, cost, lo, hi, keep, unknown):
+    """Mark the controls that may be undominated, from the next states of a sample of them.
+
+    The controls are sorted by a key in which the state's owner declares that the next state
+    never rises, from any state, and that a state's feasible controls are one run of keys
+    (``State.ordered_by``); then by cost. So at each grid point the controls landing in
+    ``[lo, hi]`` are one run of positions, and each of them is dominated there by any earlier
+    one of the run that costs no more (it lands no lower). ``sample_rows[j]`` are the next
+    states of the control at sorted position ``sample_at[j]`` (ascending, from the first
+    position to the last). At each point the samples bound the run: every control between the
+    first and the last sample inside it is inside (the witnesses), and the run may reach out to
+    the samples next to those (the candidates). A candidate is kept unless some control from
+    the first witness on, before it, costs no more: a witness, or one past the last that lands
+    below the range or is infeasible, and then so is the candidate. So a control is dropped
+    only where it is dominated at every point it may reach: exact, as :func:`prune_dominated`,
+    whose scan then runs on the kept controls alone.
+
+    At a point where no sample is feasible the run, if any, lies between two samples, but
+    which two is not known: such points are listed in ``unknown`` (their count is returned),
+    for :func:`keyed_columns` to judge from all their next states.
+
+    ``cost`` is by sorted position; ``keep`` (by sorted position) is set here. Returns -1,
+    keeping every control, where the samples break the declaration (a next state that rises,
+    or a feasible sample after an infeasible one that follows a feasible one).
+    """
+    S, n = sample_rows.shape
+    m = cost.shape[0]
+    low, high = lo - 1e-12, hi + 1e-12
+    # Per point, counts of samples in the order they must come: infeasible before any
+    # feasible one, landing above the range, inside it, feasible (then below it), infeasible
+    # after a feasible one. Counts rather than positions: the loop has no branch and vectorises.
+    n_low = np.zeros(n, dtype=np.int64)
+    n_above = np.zeros(n, dtype=np.int64)
+    n_in = np.zeros(n, dtype=np.int64)
+    n_ok = np.zeros(n, dtype=np.int64)
+    n_gap = np.zeros(n, dtype=np.int64)
+    broken = 0
+    for j in range(S):
+        row = sample_rows[j]
+        previous = sample_rows[max(j - 1, 0)]
+        for i in range(n):
+            x = row[i]
+            ok = x == x
+            seen = n_ok[i] > 0
+            rise = ok & (x > previous[i])  # False where the previous is infeasible (NaN)
+            broken += rise | (ok & (n_gap[i] > 0))
+            n_low[i] += (not ok) & (not seen)
+            n_gap[i] += (not ok) & seen
+            n_above[i] += ok & (x > high)
+            n_in[i] += (x >= low) & (x <= high)
+            n_ok[i] += ok
+    if broken:
+        keep[:] = True
+        return -1
+    keep[:] = False
+    seen_a, seen_b, seen_c = -2, -2, -2
+    count = 0
+    for i in range(n):
+        if n_ok[i] == 0:
+            unknown[count] = i
+            count += 1
+            continue
+        else:
+            first = n_low[i] + n_above[i]  # the first sample inside, or the first after the run
+            if n_in[i] > 0:
+                last = first + n_in[i] - 1
+                a = sample_at[first - 1] + 1 if first > 0 else 0
+                b = sample_at[last + 1] - 1 if last + 1 < S else m - 1
+                c = sample_at[first]  # the first witness
+            else:  # the run, if any, lies between two samples
+                a = sample_at[first - 1] + 1 if first > 0 else 0
+                b = sample_at[first] - 1 if first < S else m - 1
+                c = -1
+        if a == seen_a and b == seen_b and c == seen_c:
+            continue  # neighbouring points mostly share their window
+        seen_a, seen_b, seen_c = a, b, c
+        if c < 0:
+            for r in range(a, b + 1):
+                keep[r] = True
+            continue
+        for r in range(a, c + 1):  # no witness before these
+            keep[r] = True
+        cheapest = cost[c]
+        for r in range(c + 1, b + 1):
+            if cost[r] < cheapest:
+                keep[r] = True
+                cheapest = cost[r]
+    return count
+
+
+@njit(cache=True)
+def keyed_columns(columns, cost, lo, hi, keep):
+    """:func:`keyed_candidates` at points where every next state is known: ``columns[p]``
+    holds a point's next states by sorted position. Marks the controls undominated there in
+    ``keep`` (as well as those marked already); False where a column breaks the declared order."""
+    P, m = columns.shape
+    low, high = lo - 1e-12, hi + 1e-12
+    for p in range(P):
+        column = columns[p]
+        first, last, previous, gap = -1, -1, np.inf, False
+        for r in range(m):
+            x = column[r]
+            if x == x:
+                if gap or x > previous:
+                    return False
+                previous = x
+                if (x >= low) & (x <= high):
+                    first = r if first < 0 else first
+                    last = r
+            elif previous < np.inf:
+                gap = True  # infeasible after feasible: any feasible one later breaks the run
+        if first < 0:
+            continue
+        keep[first] = True
+        cheapest = cost[first]
+        for r in range(first + 1, last + 1):
+            if cost[r] < cheapest:
+                keep[r] = True
+                cheapest = cost[r]
+    return True
+
+
+@njit(cache=True)
 def _first_at_least(a, b, x0, h, d, lo, i_min):
     """First i in [a, b) with x0 + i h + d >= lo and i >= i_min (b if none): the test rises with i."""
     a = min(max(a, i_min), b)
@@ -449,6 +572,9 @@ def _warm_up() -> None:
     order_keys(rows, grid, keys)
     prune_dominated(rows, cost, np.zeros(1, dtype=np.int64), 0.0, 2.0, np.empty(1, dtype=np.bool_), np.empty(3),
                     np.empty(3))
+    keyed_candidates(rows, np.zeros(1, dtype=np.int64), cost, 0.0, 2.0, np.empty(1, dtype=np.bool_),
+                     np.empty(3, dtype=np.int64))
+    keyed_columns(rows.T.copy(), cost, 0.0, 2.0, np.empty(1, dtype=np.bool_))
 
 
 # The helper's program: this file loaded on its own (numpy and numba, not the ashev package and

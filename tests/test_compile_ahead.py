@@ -46,7 +46,10 @@ def test_the_helper_fills_the_cache_once_and_changes_no_number(tmp_path):
     assert len(kernels) == len(set(kernels)), compiled  # each kernel compiled once, by the helper
     assert any(k.startswith("dp_kernel.backward_step") for k in kernels)
     assert any(k.startswith("battery_kernels.") for k in kernels)  # a component's kernel module too
-    assert sorted(kernels) == sorted(p.name.split("-")[0] for p in (tmp_path / "plain").rglob("*.nbc"))
+    plain = {p.name.split("-")[0] for p in (tmp_path / "plain").rglob("*.nbc")}
+    assert plain <= set(kernels)  # the helper compiled every kernel the run uses
+    # and, besides, the cut that only a step of many controls takes (ashev.dp.KEYED_FROM)
+    assert set(kernels) - plain <= {"dp_kernel.keyed_candidates", "dp_kernel.keyed_columns"}
 
 
 def test_a_bad_input_leaves_no_helper_behind(tmp_path):

@@ -244,6 +244,35 @@ def test_battery_nominal_shift_form_equals_its_transition_on_the_grid(name, scal
     assert (partly & (first <= last)).any()  # some powers feasible over part of the grid only
 
 
+@pytest.mark.parametrize("name,scale", [("battery_nimh_6_5ah", 1.0), ("battery_prius2010_6_5ah", 0.6),
+                                        ("battery_prius2010_6_5ah", 1.7)])
+@pytest.mark.parametrize("variant", ["transition", "transition_nominal"])
+def test_battery_next_soc_falls_with_its_declared_order(name, scale, variant):
+    # State.ordered_by: from every SOC of the grid the next SOC never rises as the terminal
+    # power rises (to the bit, as the table computes it), and the feasible powers are one run.
+    # The dynamic programme drops controls on that promise without computing their next states.
+    bat = entry(name, scale=scale)
+    state = bat.states()[0]
+    grid = np.linspace(bat.parameters.soc_min, bat.parameters.soc_max, 301)
+    discharge, charge = bat.power_limits(grid)
+    rng = np.random.default_rng(5)
+    power = np.sort(np.r_[rng.uniform(-1.3 * charge.max(), 1.3 * discharge.max(), 600), 0.0, -1e-9, 1e-9])
+    current, voltage = power / 210.0, rng.uniform(150.0, 300.0, power.size)
+    current = power / voltage
+    key = state.ordered_by(current, voltage)
+    order = np.argsort(key, kind="stable")
+    table = getattr(bat, variant)(grid[:, None], 1.0, current[None, :], voltage[None, :]).T[order]
+    feasible = ~np.isnan(table)
+    assert feasible.any() and (~feasible).any()
+    with np.errstate(invalid="ignore"):
+        rises = np.diff(table, axis=0) > 0
+    assert not rises.any()
+    runs = np.diff(feasible.astype(int), axis=0)  # one run per grid point: at most one rise and one fall
+    assert ((runs == 1).sum(axis=0) <= 1).all() and ((runs == -1).sum(axis=0) <= 1).all()
+    assert (np.argmax(runs == 1, axis=0) <= np.argmax(runs == -1, axis=0))[(runs == -1).any(axis=0)
+                                                                          & (runs == 1).any(axis=0)].all()
+
+
 def test_battery_shift_form_declines_limits_with_two_peaks():
     from ashev_std.battery import _superlevel_runs
 

@@ -207,6 +207,59 @@ def test_dominance_pruning_keeps_the_best_control_of_every_grid_point(seed):
 
 
 @pytest.mark.parametrize("seed", range(6))
+def test_keyed_cut_keeps_the_best_control_of_every_grid_point(seed):
+    # Controls in a declared order (State.ordered_by): next states that never rise along it,
+    # each point's feasible controls one run of it (none at some points), landings outside the
+    # range. From a sample of every s-th row the cut must keep, at every grid point, a control
+    # reaching the minimum over all of them, for any non-increasing cost-to-go.
+    from ashev import dp_kernel
+
+    rng = np.random.default_rng(seed)
+    n, m, s = 70, 400, int(rng.integers(2, 12))
+    grid = np.linspace(0.0, 1.0, n)
+    lo, hi = 0.08, 0.9
+    key = np.sort(rng.normal(0.0, 1.0, m))
+    if seed % 2:
+        key = np.round(key, 1)  # ties
+    nxt = grid[None, :] - 0.03 * key[:, None] * (1.0 + 0.4 * grid[None, :])
+    low_key = rng.uniform(-3.0, 0.5, n)  # the run of feasible keys at each point
+    high_key = low_key + rng.uniform(0.0, 3.5, n)
+    low_key[rng.random(n) < 0.6] = -9.0  # most points: the run starts with the first control
+    high_key[rng.random(n) < 0.6] = 9.0
+    narrow = rng.random(n) < 0.15  # a run likely between two samples
+    low_key[narrow] = rng.uniform(-1.0, 1.0, narrow.sum())
+    high_key[narrow] = low_key[narrow] + 0.03
+    high_key[rng.random(n) < 0.1] = -9.5  # nothing feasible there
+    nxt[(key[:, None] < low_key[None, :]) | (key[:, None] > high_key[None, :])] = np.nan
+    cost = 1.0 + 0.8 * key + rng.uniform(0.0, 1.0 + seed % 3, m)  # landing higher mostly costs more
+    order = np.lexsort((cost, key))
+    nxt, cost = nxt[order], cost[order]
+    sample_at = np.unique(np.r_[np.arange(0, m, s), m - 1])
+    keep = np.empty(m, dtype=np.bool_)
+    unknown = np.empty(n, dtype=np.int64)
+    count = dp_kernel.keyed_candidates(nxt[sample_at], sample_at, cost, lo, hi, keep, unknown)
+    assert count > 0  # points where no sample is feasible: judged from all their next states
+    assert dp_kernel.keyed_columns(np.ascontiguousarray(nxt[:, unknown[:count]].T), cost, lo, hi, keep)
+    assert keep.sum() < 0.75 * m  # it cut
+
+    with np.errstate(invalid="ignore"):
+        inside = (nxt >= lo) & (nxt <= hi)
+    for _ in range(3):
+        J = np.cumsum(rng.uniform(0.0, 1.0, n))[::-1].copy()  # non-increasing
+        value = np.where(inside, cost[:, None] + np.interp(np.nan_to_num(nxt), grid, J), np.inf)
+        np.testing.assert_array_equal(value[keep].min(axis=0), value.min(axis=0))
+
+    # A sample that breaks the declared order (a next state that rises) keeps every control.
+    broken = nxt[sample_at].copy()
+    broken[[1, 2]] = broken[[2, 1]]
+    assert dp_kernel.keyed_candidates(broken, sample_at, cost, lo, hi, keep, unknown) == -1 and keep.all()
+    point = np.flatnonzero((~np.isnan(nxt)).sum(axis=0) >= 2)[0]
+    column = nxt[:, [point]].T.copy()
+    column[0, np.flatnonzero(~np.isnan(column[0]))[:2]] = [0.2, 0.3]  # a rise
+    assert not dp_kernel.keyed_columns(column, cost, lo, hi, keep)
+
+
+@pytest.mark.parametrize("seed", range(6))
 def test_backward_step_equals_interpolation_at_every_control_and_point(seed):
     # The kernel's fast paths (a shift's run found by bisection, the cells as unsigned indices)
     # against the plain definition: the cheapest cost + interpolated cost-to-go over controls.
@@ -326,6 +379,42 @@ def test_dominance_pruning_changes_no_result(monkeypatch):
     assert pruned.cost_to_go == pytest.approx(full.cost_to_go, rel=1e-12)
     assert pruned.cost == pytest.approx(full.cost, rel=1e-12)
     np.testing.assert_array_equal(pruned.combos, full.combos)
+
+
+class OrderedTank(Tank):
+    """The tank with its controls' order declared: the next state rises with ``u``, and the
+    feasible ``u`` are one run (below a limit that falls with the state)."""
+
+    def states(self):
+        return [State("x", "-", 0.0, 1.0, 0.5, None, ("u",), self.transition, ordered_by=lambda u: -np.asarray(u))]
+
+
+def test_keyed_cut_changes_no_result(monkeypatch):
+    # The same programme with the cut before the table of next states (every step, on a
+    # sample of every 3rd control) and without it: the same cost-to-go and the same choices.
+    import ashev.dp as dp
+
+    rng = np.random.default_rng(29)
+    u = np.linspace(-3.0, 3.0, 61)
+    costs = np.maximum(u, 0.0)[None, :] * rng.uniform(0.5, 1.5, (30, 1)) + rng.uniform(0.0, 0.3, (30, u.size))
+    table, _ = make_table([OrderedTank()], rng, 30, {("s.x", "s.u"): list(u)}, costs=costs, infeasible=0.1)
+    cuts = []
+    keyed_cut = Problem._keyed_cut
+
+    def recording(self, step, lo, hi):
+        kept = keyed_cut(self, step, lo, hi)
+        cuts.append(step.cost.size if kept is None else kept.size)
+        return kept
+
+    monkeypatch.setattr(Problem, "_keyed_cut", recording)
+    monkeypatch.setattr(dp, "KEYED_FROM", 2)
+    monkeypatch.setattr(dp, "KEYED_STRIDE", 3)
+    cut = Problem(table, DPOptions(grid={"s.x": 201})).solve()
+    assert len(cuts) > 10 and sum(cuts) < 0.6 * len(cuts) * u.size  # it cut, most steps
+    monkeypatch.setattr(dp, "KEYED_FROM", 10**9)
+    full = Problem(table, DPOptions(grid={"s.x": 201})).solve()
+    assert cut.cost_to_go == full.cost_to_go and cut.cost == full.cost
+    np.testing.assert_array_equal(cut.combos, full.combos)
 
 
 class Engine:

@@ -247,6 +247,7 @@ class Battery(Component):
             State("soc", "-", p.soc_min, p.soc_max, p.soc_initial, p.soc_initial,
                   ("terminal.current", "terminal.voltage"), self.transition, "state of charge",
                   variants={"nominal": self.transition_nominal}, shifts={"nominal": self.shift_nominal},
+                  ordered_by=_terminal_power,
                   energy_j_per_unit=3600.0 * self.capacity_ah() * p.nominal_voltage_v)
         ]
 
@@ -266,6 +267,14 @@ class Battery(Component):
 
     def mass_kg(self) -> float:
         return self.parameters.mass_kg * self.scale
+
+
+def _terminal_power(current, voltage) -> np.ndarray:
+    """The order of the controls (``State.ordered_by``): the terminal power, the product the
+    transitions take. From any SOC the next SOC falls as it rises (every step of
+    ``_soc_table``'s arithmetic is monotone, and rounds monotonically), and the feasible
+    powers are one run: between the charge and the discharge limit, below the matched load."""
+    return np.asarray(current) * np.asarray(voltage)
 
 
 def _superlevel_runs(table: np.ndarray, row: int, levels: np.ndarray):
