@@ -105,6 +105,55 @@ class _Gathered(dict):
         return value
 
 
+@dataclass(frozen=True)
+class Block:
+    """A group of :meth:`Model.evaluate_groups` that is a block of a 2-D shape: some rows
+    (the steps of a lookup table's block that share the modes a drive cycle sets, as a final
+    drive's direction of flow) by some columns (the control combinations that share the modes
+    the optimiser chooses; ``None``: every column)."""
+
+    rows: np.ndarray
+    columns: np.ndarray | None
+
+    @property
+    def index(self) -> tuple:
+        """The block's entries of a 2-D array."""
+        return (self.rows,) if self.columns is None else np.ix_(self.rows, self.columns)
+
+
+class _BlockTaken(dict):
+    """Variables on a :class:`Block`: those given, and any driver, taken on first use in its
+    own shape (a driver that varies along the rows only is cut to the block's rows and stays a
+    column; one that varies along the columns only stays a row), so that what depends on such
+    drivers alone is computed once per row or column of the block, not once per entry."""
+
+    def __init__(self, arrays, block, shape, given=()):
+        super().__init__(given)
+        self._arrays, self._block, self._shape = arrays, block, shape
+
+    def has(self, name: str) -> bool:
+        return name in self or name in self._arrays
+
+    def __missing__(self, name):
+        value = _block_of(self._arrays[name], self._block, self._shape)  # KeyError: not a variable
+        self[name] = value
+        return value
+
+
+def _block_of(array, block: Block, shape) -> np.ndarray:
+    """``array`` (broadcasting against the 2-D ``shape``) on ``block``, in its own shape."""
+    array = np.asarray(array)
+    if array.ndim == 1:
+        array = array[None, :]
+    if array.ndim != 2:
+        return array
+    if array.shape[0] == shape[0] and shape[0] > 1:
+        array = array[block.rows]
+    if block.columns is not None and array.shape[1] == shape[1] and shape[1] > 1:
+        array = array[:, block.columns]
+    return array
+
+
 def _unbound(name: str):
     def missing(*args):
         raise RuntimeError(f"output map {name} is not bound to a component")
@@ -253,7 +302,10 @@ class Model:
         for entries, part in groups:
             for name in self.variables:
                 if part.has(name):
-                    result[name][entries] = part[name]
+                    if isinstance(entries, Block):
+                        result[name].reshape(shape)[entries.index] = part[name]
+                    else:
+                        result[name][entries] = part[name]
         result = {name: value.reshape(shape) for name, value in result.items()}
         for m in self.mode_controls:
             result[m] = np.broadcast_to(np.asarray(values[m], dtype=float), shape).copy()
@@ -290,6 +342,10 @@ class Model:
         # the order: one gather per driver and one scatter per variable in all, where a mask
         # per combination scanned every entry once per combination and variable.
         moded = [c for c in self.topology.instances.values() if c.modes]
+        codes = self._block_codes(arrays, shape, moded)
+        if codes is not None:
+            yield from self._block_groups(arrays, params, shape, moded, *codes)
+            return
         size = int(np.prod(shape))
         code = np.zeros(size, dtype=np.int64)
         outside = np.zeros(size, dtype=bool)  # a mode index no mode has: NaN, as no combination
@@ -315,7 +371,56 @@ class Model:
             yield entries, _Gathered(arrays, shape, entries, self._evaluate_combo(combo, used, params, (entries.size,)),
                                      flat=flat)
 
+    def _block_codes(self, arrays, shape, moded) -> tuple | None:
+        """Where each mode control of a 2-D ``shape`` varies along the rows only or along the
+        columns only: each mode's digit, its stride in :meth:`_groups`' combination code and
+        whether it goes by row, with the rows' and the columns' codes. Else ``None`` (a
+        mode that varies along both, or a mode index that no mode has)."""
+        if len(shape) != 2:
+            return None
+        row_code, column_code = np.zeros(shape[0], dtype=np.int64), np.zeros(shape[1], dtype=np.int64)
+        by_row, stride = [], 1
+        for component, control in zip(moded, self.mode_controls):
+            mode = np.asarray(arrays[control], dtype=float)
+            mode = mode.reshape((1,) * (2 - mode.ndim) + mode.shape) if mode.ndim < 2 else mode
+            if mode.ndim != 2:
+                return None
+            if mode.shape[1] == 1 or np.array_equal(mode, np.broadcast_to(mode[:, :1], mode.shape)):
+                values, along_rows = mode[:, 0], True  # NaN is unequal to itself: not here
+            elif mode.shape[0] == 1 or np.array_equal(mode, np.broadcast_to(mode[:1], mode.shape)):
+                values, along_rows = mode[0], False
+            else:
+                return None
+            index = values.astype(np.int64)
+            if np.any((index != values) | (index < 0) | (index >= len(component.modes))):
+                return None  # the general path leaves such entries out
+            if along_rows:
+                row_code = row_code + index * stride
+            else:
+                column_code = column_code + index * stride
+            by_row.append(along_rows)
+            stride *= len(component.modes)
+        return by_row, row_code, column_code
+
+    def _block_groups(self, arrays, params, shape, moded, by_row, row_code, column_code):
+        """:meth:`_groups` where each mode goes by row or by column: a combination's entries
+        are a block, the rows of its row modes by the columns of its column modes, and its
+        drivers are taken on the block in their own shapes."""
+        strides = np.cumprod([1] + [len(c.modes) for c in moded[:-1]])
+        arrays = {k: np.asarray(v) for k, v in arrays.items()}
+        for combo, solution in self.solutions.items():
+            digits = [component.modes.index(mode_name) * int(k) for component, mode_name, k in zip(moded, combo, strides)]
+            rows = np.flatnonzero(row_code == sum(d for d, r in zip(digits, by_row) if r))
+            columns = np.flatnonzero(column_code == sum(d for d, r in zip(digits, by_row) if not r))
+            if rows.size == 0 or columns.size == 0 or solution.status != OK:
+                continue
+            block = Block(rows, None if columns.size == shape[1] else columns)
+            used = {d: _block_of(arrays[d], block, shape) for d in self._dotted(combo)[0]}
+            yield block, _BlockTaken(arrays, block, shape, self._evaluate_combo(combo, used, params, None))
+
     def _evaluate_combo(self, combo, arrays, params, shape) -> dict[str, np.ndarray]:
+        """The combination's variables from its drivers' ``arrays``, each broadcast to
+        ``shape`` (``None``: each in its own shape)."""
         solution = self.solutions[combo]
         drivers, parameters, unknowns = self._dotted(combo)
         args = [arrays[d] for d in drivers]
@@ -323,6 +428,11 @@ class Model:
         if combo not in self._bound:
             self._bound[combo] = solution.bind(self.topology.instances)
         values = self._bound[combo](*args)
+        if shape is None:
+            result = {d: arrays[d] for d in drivers}
+            for var, value in zip(unknowns, values):
+                result[var] = np.asarray(value, dtype=float)
+            return result
         result = {d: np.broadcast_to(arrays[d], shape) for d in drivers}
         for var, value in zip(unknowns, values):
             result[var] = np.broadcast_to(np.asarray(value, dtype=float), shape)

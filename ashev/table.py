@@ -25,7 +25,7 @@ import numpy as np
 
 from .component import Control, dotted_name
 from .errors import InputError
-from .model import OK, Model
+from .model import OK, Block, Model
 
 # Entries (steps x combinations) evaluated at once. A model's evaluation makes some hundred
 # temporaries per block: at 2**15 entries (256 kB each) they stay in a core's cache, where 2**18
@@ -313,7 +313,11 @@ def _reduce_block(model: Model, values, solved, limits, kept, failures) -> np.nd
     feasible = np.zeros(size, dtype=bool)
     flat = [np.full(size, np.nan) for _ in kept] if model.mode_controls else []
     for entries, part in groups:
-        ok = drivers_ok if entries is None else drivers_ok.reshape(-1)[entries]
+        block = entries.index if isinstance(entries, Block) else None
+        if block is not None:
+            ok = drivers_ok[block]
+        else:
+            ok = drivers_ok if entries is None else drivers_ok.reshape(-1)[entries]
         for name in solved:
             ok = ok & np.isfinite(part[name]) if part.has(name) else np.zeros_like(ok)
         for component, limit in limits:
@@ -324,6 +328,11 @@ def _reduce_block(model: Model, values, solved, limits, kept, failures) -> np.nd
             for (rows, name, factor) in kept:
                 rows[...] = part[name] if factor is None else part[name] * factor
             return np.broadcast_to(ok, shape)
+        if block is not None:  # a block: each variable in its own shape, broadcast into it
+            feasible.reshape(shape)[block] = ok
+            for target, (_, name, factor) in zip(flat, kept):
+                target.reshape(shape)[block] = part[name] if factor is None else part[name] * factor
+            continue
         feasible[entries] = ok
         for target, (_, name, factor) in zip(flat, kept):
             target[entries] = part[name] if factor is None else part[name] * factor

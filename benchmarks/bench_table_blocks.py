@@ -11,7 +11,14 @@ build is kept, so that the machine's drift falls on every size alike. Printed pe
 
     block=<entries> total_s=<sum over the designs> ratio=<total / the default's total>
 
+With ``--gathered`` the default size is timed once more with every mode combination's entries
+gathered one by one (``Model._block_codes`` off), as before the block groups
+(``Model._block_groups``):
+
+    block=<entries> gathered total_s=<sum> ratio=<total / the default's total>
+
     python benchmarks/bench_table_blocks.py [--stage pngv] [--sizes 16384,32768,65536,262144] [--repeat 3]
+                                            [--gathered]
 """
 
 from __future__ import annotations
@@ -25,6 +32,7 @@ from pathlib import Path
 from machine_load import load
 
 import ashev.table as table_module
+from ashev.model import Model
 from ashev.assembly import assemble
 from ashev.cycles import load_cycle
 from ashev.genome import topology_dict
@@ -71,6 +79,8 @@ def main() -> None:
     parser.add_argument("--sizes", type=sizes_list, default=sizes_list("16384,32768,65536,262144"),
                         help="block sizes in entries, comma-separated")
     parser.add_argument("--repeat", type=positive, default=3)
+    parser.add_argument("--gathered", action="store_true",
+                        help="also time the default size with each mode combination's entries gathered")
     args = parser.parse_args()
 
     plan = load_plan("thesis")
@@ -82,21 +92,27 @@ def main() -> None:
     widths = [build_table(model, cycle, grids).combinations.shape[0] for _, model, grids in cases]  # warm-up
     print(f"stage={stage.name} cycle={stage.cycle} designs={len(cases)} combinations={widths} default={default} "
           f"[{load()}]")
-    fastest = {size: [float("inf")] * len(cases) for size in sizes}
+    variants = [(size, False) for size in sizes] + ([(default, True)] if args.gathered else [])
+    fastest = {variant: [float("inf")] * len(cases) for variant in variants}
+    block_codes = Model._block_codes
     try:
         for _ in range(args.repeat):
-            for size in sizes:
+            for size, gathered in variants:
                 table_module.BLOCK_ENTRIES = size
+                Model._block_codes = (lambda self, *a: None) if gathered else block_codes
                 for j, (_, model, grids) in enumerate(cases):
                     start = time.perf_counter()
                     build_table(model, cycle, grids)
-                    fastest[size][j] = min(fastest[size][j], time.perf_counter() - start)
+                    fastest[size, gathered][j] = min(fastest[size, gathered][j], time.perf_counter() - start)
     finally:
         table_module.BLOCK_ENTRIES = default
-    base = sum(fastest[default])
-    for size in sizes:
-        total = sum(fastest[size])
-        print(f"block={size} total_s={total:.3f} ratio={total / base:.2f}" + (" (default)" if size == default else ""))
+        Model._block_codes = block_codes
+    base = sum(fastest[default, False])
+    for size, gathered in variants:
+        total = sum(fastest[size, gathered])
+        label = " gathered" if gathered else ""
+        print(f"block={size}{label} total_s={total:.3f} ratio={total / base:.2f}"
+              + (" (default)" if (size, gathered) == (default, False) else ""))
     print(f"[{load()}]")
 
 

@@ -296,3 +296,59 @@ def test_the_table_is_the_same_whatever_its_evaluation_blocks(monkeypatch):
             for name, values in inputs.items():
                 assert np.array_equal(table.state_inputs[state][name], values, equal_nan=True)
         assert table.limit_failures == whole.limit_failures
+
+
+@pytest.mark.parametrize("source", ["powersplit", "thesis genome"])
+def test_the_table_by_mode_blocks_equals_the_table_entry_by_entry(monkeypatch, source):
+    """Where each mode goes by step (a final drive's direction, from the cycle) or by control
+    combination (an engine's on/off), a mode combination's entries are a block, evaluated with
+    each driver in its own shape (``Model._block_groups``). It gives the table that gathering
+    every entry gives, to the bit: infeasible entries, costs, state inputs and limit counts."""
+    from ashev.model import Model
+
+    if source == "powersplit":
+        model, cycle = ashev.assemble(ashev.load_topology("powersplit")), load_cycle("us06_segment")
+        grids = None
+    else:
+        from ashev.genome import load_space
+        from ashev.screening import load_plan, stage_topology
+        from ashev.table import topology_grid_settings
+
+        stage = load_plan("thesis").spec.stages[0]
+        topology = stage_topology(load_space("thesis"), "100000001011010000000101000000000110111",
+                                  {"ice": 1.0, "em": 0.5, "gen": 1.125}, stage)
+        model, cycle = ashev.assemble(topology), load_cycle(stage.cycle)
+        grids = topology_grid_settings(model, skip_unknown=True)
+    blocks = []
+    block_groups = Model._block_groups
+
+    def counting(self, *args):
+        for block, part in block_groups(self, *args):
+            blocks.append(block)
+            yield block, part
+
+    monkeypatch.setattr(Model, "_block_groups", counting)
+    by_block = build_table(model, cycle, grids)
+    assert len(blocks) >= 2 and any(b.rows.size < by_block.steps for b in blocks)  # steps in different modes
+    if source == "powersplit":
+        assert any(b.columns is not None for b in blocks)  # and combinations in different modes
+    monkeypatch.setattr(Model, "_block_codes", lambda self, *args: None)
+    by_entry = build_table(model, cycle, grids)
+    assert by_block.feasible.any() and np.array_equal(by_block.feasible, by_entry.feasible)
+    for name, costs in by_entry.costs.items():
+        assert np.array_equal(by_block.costs[name], costs, equal_nan=True)
+    for state, inputs in by_entry.state_inputs.items():
+        for name, values in inputs.items():
+            assert np.array_equal(by_block.state_inputs[state][name], values, equal_nan=True)
+    assert by_block.limit_failures == by_entry.limit_failures
+
+
+def test_a_mode_that_varies_along_steps_and_combinations_takes_the_general_path():
+    model = ashev.assemble(ashev.load_topology("powersplit"))
+    moded = [c for c in model.topology.instances.values() if c.modes]
+    arrays = {name: np.zeros((3, 4)) for name in model.mode_controls}
+    assert model._block_codes(arrays, (3, 4), moded) is not None
+    arrays[model.mode_controls[1]] = np.array([[0.0, 1.0, 0.0, 1.0]] * 2 + [[1.0, 1.0, 0.0, 0.0]])
+    assert model._block_codes(arrays, (3, 4), moded) is None
+    arrays[model.mode_controls[1]] = np.full((3, 4), np.nan)  # no mode: the general path leaves it out
+    assert model._block_codes(arrays, (3, 4), moded) is None
