@@ -269,14 +269,22 @@ def keyed_candidates(sample_rows, sample_at, cost, lo, hi, keep, unknown):
             for r in range(a, b + 1):
                 keep[r] = True
             continue
-        for r in range(a, c + 1):  # no witness before these
+        for r in range(a, c):  # no witness before these
             keep[r] = True
-        cheapest = cost[c]
-        for r in range(c + 1, b + 1):
-            if cost[r] < cheapest:
-                keep[r] = True
-                cheapest = cost[r]
+        _keep_cheaper(cost, keep, c, b)
     return count
+
+
+@njit(cache=True, inline="always")
+def _keep_cheaper(cost, keep, first, last):
+    """Mark ``first`` and each position up to ``last`` that costs less than every one before it
+    from ``first`` on."""
+    keep[first] = True
+    cheapest = cost[first]
+    for r in range(first + 1, last + 1):
+        if cost[r] < cheapest:
+            keep[r] = True
+            cheapest = cost[r]
 
 
 @njit(cache=True)
@@ -300,14 +308,8 @@ def keyed_columns(columns, cost, lo, hi, keep):
                     last = r
             elif previous < np.inf:
                 gap = True  # infeasible after feasible: any feasible one later breaks the run
-        if first < 0:
-            continue
-        keep[first] = True
-        cheapest = cost[first]
-        for r in range(first + 1, last + 1):
-            if cost[r] < cheapest:
-                keep[r] = True
-                cheapest = cost[r]
+        if first >= 0:
+            _keep_cheaper(cost, keep, first, last)
     return True
 
 

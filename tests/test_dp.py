@@ -357,12 +357,18 @@ class Tank:
         return [State("x", "-", 0.0, 1.0, 0.5, None, ("u",), self.transition)]
 
 
-def test_dominance_pruning_changes_no_result(monkeypatch):
-    # Raising the state costs more, so the cost-to-go falls with the state and pruning applies.
-    rng = np.random.default_rng(23)
+def tank_table(tank, seed):
+    """30 steps of 61 controls where raising the state costs more, so the cost-to-go falls
+    with the state and pruning applies."""
+    rng = np.random.default_rng(seed)
     u = np.linspace(-3.0, 3.0, 61)
     costs = np.maximum(u, 0.0)[None, :] * rng.uniform(0.5, 1.5, (30, 1)) + rng.uniform(0.0, 0.3, (30, u.size))
-    table, _ = make_table([Tank()], rng, 30, {("s.x", "s.u"): list(u)}, costs=costs, infeasible=0.1)
+    table, _ = make_table([tank], rng, 30, {("s.x", "s.u"): list(u)}, costs=costs, infeasible=0.1)
+    return table
+
+
+def test_dominance_pruning_changes_no_result(monkeypatch):
+    table = tank_table(Tank(), 23)
     kept = []
     undominated = Problem._undominated
 
@@ -394,10 +400,7 @@ def test_keyed_cut_changes_no_result(monkeypatch):
     # sample of every 3rd control) and without it: the same cost-to-go and the same choices.
     import ashev.dp as dp
 
-    rng = np.random.default_rng(29)
-    u = np.linspace(-3.0, 3.0, 61)
-    costs = np.maximum(u, 0.0)[None, :] * rng.uniform(0.5, 1.5, (30, 1)) + rng.uniform(0.0, 0.3, (30, u.size))
-    table, _ = make_table([OrderedTank()], rng, 30, {("s.x", "s.u"): list(u)}, costs=costs, infeasible=0.1)
+    table = tank_table(OrderedTank(), 29)
     cuts = []
     keyed_cut = Problem._keyed_cut
 
@@ -410,7 +413,7 @@ def test_keyed_cut_changes_no_result(monkeypatch):
     monkeypatch.setattr(dp, "KEYED_FROM", 2)
     monkeypatch.setattr(dp, "KEYED_STRIDE", 3)
     cut = Problem(table, DPOptions(grid={"s.x": 201})).solve()
-    assert len(cuts) > 10 and sum(cuts) < 0.6 * len(cuts) * u.size  # it cut, most steps
+    assert len(cuts) > 10 and sum(cuts) < 0.6 * len(cuts) * 61  # it cut, most steps
     monkeypatch.setattr(dp, "KEYED_FROM", 10**9)
     full = Problem(table, DPOptions(grid={"s.x": 201})).solve()
     assert cut.cost_to_go == full.cost_to_go and cut.cost == full.cost

@@ -288,14 +288,18 @@ def test_the_table_is_the_same_whatever_its_evaluation_blocks(monkeypatch):
     assert whole.steps * whole.combinations.shape[0] < 1 << 22
     for entries in (1 << 22, 7 * whole.combinations.shape[0] + 5, 1):
         monkeypatch.setattr(table_module, "BLOCK_ENTRIES", entries)
-        table = build_table(model, cycle)
-        assert np.array_equal(table.feasible, whole.feasible)
-        for name, costs in whole.costs.items():
-            assert np.array_equal(table.costs[name], costs, equal_nan=True)
-        for state, inputs in whole.state_inputs.items():
-            for name, values in inputs.items():
-                assert np.array_equal(table.state_inputs[state][name], values, equal_nan=True)
-        assert table.limit_failures == whole.limit_failures
+        assert_same_table(build_table(model, cycle), whole)
+
+
+def assert_same_table(table, expected):
+    """The same feasible entries, costs, state inputs (NaN where they are) and limit counts."""
+    assert np.array_equal(table.feasible, expected.feasible)
+    for name, costs in expected.costs.items():
+        assert np.array_equal(table.costs[name], costs, equal_nan=True)
+    for state, inputs in expected.state_inputs.items():
+        for name, values in inputs.items():
+            assert np.array_equal(table.state_inputs[state][name], values, equal_nan=True)
+    assert table.limit_failures == expected.limit_failures
 
 
 @pytest.mark.parametrize("source", ["powersplit", "thesis genome"])
@@ -334,13 +338,8 @@ def test_the_table_by_mode_blocks_equals_the_table_entry_by_entry(monkeypatch, s
         assert any(b.columns is not None for b in blocks)  # and combinations in different modes
     monkeypatch.setattr(Model, "_block_codes", lambda self, *args: None)
     by_entry = build_table(model, cycle, grids)
-    assert by_block.feasible.any() and np.array_equal(by_block.feasible, by_entry.feasible)
-    for name, costs in by_entry.costs.items():
-        assert np.array_equal(by_block.costs[name], costs, equal_nan=True)
-    for state, inputs in by_entry.state_inputs.items():
-        for name, values in inputs.items():
-            assert np.array_equal(by_block.state_inputs[state][name], values, equal_nan=True)
-    assert by_block.limit_failures == by_entry.limit_failures
+    assert by_block.feasible.any()
+    assert_same_table(by_block, by_entry)
 
 
 def test_a_mode_that_varies_along_steps_and_combinations_takes_the_general_path():
