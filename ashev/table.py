@@ -300,11 +300,13 @@ def table_bytes(model: Model, steps: int, specs: Mapping[str, Control], width: i
     return steps * combinations * (1 + 8 * floats)
 
 
-def _reduce_block(model: Model, values, solved, limits, kept, failures) -> np.ndarray:
+def _reduce_block(model: Model, values, solved, limits, kept, failures, weights=None) -> np.ndarray:
     """Evaluate one block of steps and reduce each mode combination's entries, as they come,
     to what the table keeps: feasibility (every variable finite, every limit met) and the
     ``kept`` variables, written into their rows. No array per model variable of the whole
-    block is made: a model has some hundred variables and the table keeps a few."""
+    block is made: a model has some hundred variables and the table keeps a few. ``weights``
+    (per column) count each entry's limit failures as that many (the columns stand for twins
+    that were not evaluated, :class:`_ColumnTwins`)."""
     shape, groups = model.evaluate_groups(values)
     drivers_ok = np.ones(shape, dtype=bool)
     for name in model.drivers:
@@ -320,9 +322,16 @@ def _reduce_block(model: Model, values, solved, limits, kept, failures) -> np.nd
             ok = drivers_ok if entries is None else drivers_ok.reshape(-1)[entries]
         for name in solved:
             ok = ok & np.isfinite(part[name]) if part.has(name) else np.zeros_like(ok)
+        weight = None
+        if weights is not None:  # each entry's column's weight, in the group's shape
+            if isinstance(entries, Block):
+                weight = weights if entries.columns is None else weights[entries.columns]
+            else:
+                weight = weights if entries is None else weights[entries % shape[-1]]
         for component, limit in limits:
             passed = np.asarray(limit.margin(*(part[component.dotted(i)] for i in limit.inputs))) >= 0
-            failures[component.dotted(limit.name)] += int((ok & ~passed).sum())
+            failed = ok & ~passed
+            failures[component.dotted(limit.name)] += int(failed.sum() if weight is None else (failed * weight).sum())
             ok = ok & passed
         if entries is None:  # no modes: one group of the block's shape
             for (rows, name, factor) in kept:
@@ -339,6 +348,58 @@ def _reduce_block(model: Model, values, solved, limits, kept, failures) -> np.nd
     for target, (rows, _, _) in zip(flat, kept):
         rows[...] = target.reshape(rows.shape)
     return feasible.reshape(shape)
+
+
+@dataclass(frozen=True)
+class _ColumnTwins:
+    """Columns (control combinations) that give the same entry at some steps: they differ
+    only in controls whose value depends on the step (a brake's fraction of the braking
+    demand), and at a step where those values coincide (in traction the demand is zero, so
+    every fraction is no torque) their drivers are the same, to the bit. Such a step is
+    evaluated at the first column of each set of twins (``first``) alone, and every column
+    takes its twin's entry (``position``); ``weights`` counts the columns each stands for."""
+
+    varying: tuple[str, ...]  # the controls whose values depend on the step
+    first: np.ndarray
+    position: np.ndarray
+    weights: np.ndarray
+
+    @classmethod
+    def of(cls, control_values: Mapping[str, np.ndarray]) -> "_ColumnTwins | None":
+        varying = tuple(name for name, array in control_values.items() if array.shape[0] > 1)
+        fixed = [array[0] for array in control_values.values() if array.shape[0] == 1]
+        width = next(iter(control_values.values())).shape[1] if control_values else 0
+        if not varying or width < 2:
+            return None
+        # Twins share every step-independent value, bit for bit (-0.0 is not 0.0).
+        bits = np.stack(fixed).view(np.int64) if fixed else np.zeros((1, width), dtype=np.int64)
+        _, first, position = np.unique(bits, axis=1, return_index=True, return_inverse=True)
+        if first.size == width:
+            return None  # no twins
+        order = np.argsort(first)  # the twins' first columns ascending, and each column's place among them
+        rank = np.empty_like(order)
+        rank[order] = np.arange(order.size)
+        position = rank[np.asarray(position).reshape(-1)]
+        return cls(varying, first[order], position, np.bincount(position, minlength=order.size))
+
+    def rows(self, values: Mapping[str, np.ndarray]) -> np.ndarray:
+        """The block's steps at which every column's step-dependent values are its twin's."""
+        same = None
+        for name in self.varying:
+            bits = np.ascontiguousarray(values[name]).view(np.int64)
+            equal = (bits == bits[:, self.first[self.position]]).all(axis=1)
+            same = equal if same is None else same & equal
+        return same
+
+
+def _taken(values: Mapping[str, np.ndarray], rows: np.ndarray, columns: np.ndarray | None) -> dict[str, np.ndarray]:
+    """A block's driver values at some of its steps (``rows``) and combinations (``columns``,
+    ``None``: all), each in its own shape."""
+    out = {}
+    for name, array in values.items():
+        array = array[rows] if array.shape[0] > 1 else array
+        out[name] = array[:, columns] if columns is not None and array.shape[1] > 1 else array
+    return out
 
 
 @dataclass
@@ -440,6 +501,7 @@ def _build(model: Model, cycle: Any, setup: _Setup, hint: FeasibilityHint | None
     }
     failures = {c.dotted(limit.name): 0 for c, limit in limits}
     block = max(1, BLOCK_ENTRIES // max(n_comb, 1))
+    twins = _ColumnTwins.of(control_values)
     for lo in range(0, steps, block):
         hi = min(steps, lo + block)
         values = setup.values(slice(lo, hi))
@@ -448,7 +510,21 @@ def _build(model: Model, cycle: Any, setup: _Setup, hint: FeasibilityHint | None
         kept += [(state_inputs[c.dotted(state.name)][c.dotted(i)][lo:hi], c.dotted(i), None)
                  for c, state in states for i in state.inputs]
         with np.errstate(all="ignore"):
-            feasible[lo:hi] = _reduce_block(model, values, setup.solved, limits, kept, failures)
+            twinned = twins.rows(values) if twins is not None else None
+            if twinned is None or not twinned.any():
+                feasible[lo:hi] = _reduce_block(model, values, setup.solved, limits, kept, failures)
+                continue
+            for rows, columns in ((np.flatnonzero(twinned), twins.first), (np.flatnonzero(~twinned), None)):
+                if rows.size == 0:
+                    continue
+                width = n_comb if columns is None else columns.size
+                part = [(np.empty((rows.size, width)), name, factor) for _, name, factor in kept]
+                ok = _reduce_block(model, _taken(values, rows, columns), setup.solved, limits, part, failures,
+                                   None if columns is None else twins.weights)
+                spread = slice(None) if columns is None else twins.position  # each column from its twin's
+                feasible[lo + rows] = np.broadcast_to(ok, (rows.size, width))[:, spread]
+                for (target, _, _), (values_part, _, _) in zip(kept, part):
+                    target[rows] = values_part[:, spread]
     if hint is not None:
         hint.learn(feasible)
 

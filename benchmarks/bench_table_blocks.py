@@ -13,12 +13,14 @@ build is kept, so that the machine's drift falls on every size alike. Printed pe
 
 With ``--gathered`` the default size is timed once more with every mode combination's entries
 gathered one by one (``Model._block_codes`` off), as before the block groups
-(``Model._block_groups``):
+(``Model._block_groups``); with ``--untwinned``, with every column evaluated at every step
+(``table._ColumnTwins`` off), as before a step's twin columns were evaluated once:
 
     block=<entries> gathered total_s=<sum> ratio=<total / the default's total>
+    block=<entries> untwinned total_s=<sum> ratio=<total / the default's total>
 
     python benchmarks/bench_table_blocks.py [--stage pngv] [--sizes 16384,32768,65536,262144] [--repeat 3]
-                                            [--gathered]
+                                            [--gathered] [--untwinned]
 """
 
 from __future__ import annotations
@@ -81,6 +83,8 @@ def main() -> None:
     parser.add_argument("--repeat", type=positive, default=3)
     parser.add_argument("--gathered", action="store_true",
                         help="also time the default size with each mode combination's entries gathered")
+    parser.add_argument("--untwinned", action="store_true",
+                        help="also time the default size with every column evaluated at every step")
     args = parser.parse_args()
 
     plan = load_plan("thesis")
@@ -92,27 +96,29 @@ def main() -> None:
     widths = [build_table(model, cycle, grids).combinations.shape[0] for _, model, grids in cases]  # warm-up
     print(f"stage={stage.name} cycle={stage.cycle} designs={len(cases)} combinations={widths} default={default} "
           f"[{load()}]")
-    variants = [(size, False) for size in sizes] + ([(default, True)] if args.gathered else [])
+    variants = [(size, "") for size in sizes]
+    variants += [(default, label) for label, wanted in (("gathered", args.gathered), ("untwinned", args.untwinned))
+                 if wanted]
     fastest = {variant: [float("inf")] * len(cases) for variant in variants}
-    block_codes = Model._block_codes
+    block_codes, twins = Model._block_codes, table_module._ColumnTwins.of
     try:
         for _ in range(args.repeat):
-            for size, gathered in variants:
+            for size, label in variants:
                 table_module.BLOCK_ENTRIES = size
-                Model._block_codes = (lambda self, *a: None) if gathered else block_codes
+                Model._block_codes = (lambda self, *a: None) if label == "gathered" else block_codes
+                table_module._ColumnTwins.of = classmethod(lambda cls, v: None) if label == "untwinned" else twins
                 for j, (_, model, grids) in enumerate(cases):
                     start = time.perf_counter()
                     build_table(model, cycle, grids)
-                    fastest[size, gathered][j] = min(fastest[size, gathered][j], time.perf_counter() - start)
+                    fastest[size, label][j] = min(fastest[size, label][j], time.perf_counter() - start)
     finally:
         table_module.BLOCK_ENTRIES = default
-        Model._block_codes = block_codes
-    base = sum(fastest[default, False])
-    for size, gathered in variants:
-        total = sum(fastest[size, gathered])
-        label = " gathered" if gathered else ""
-        print(f"block={size}{label} total_s={total:.3f} ratio={total / base:.2f}"
-              + (" (default)" if (size, gathered) == (default, False) else ""))
+        Model._block_codes, table_module._ColumnTwins.of = block_codes, twins
+    base = sum(fastest[default, ""])
+    for size, label in variants:
+        total = sum(fastest[size, label])
+        print(f"block={size}{' ' + label if label else ''} total_s={total:.3f} ratio={total / base:.2f}"
+              + (" (default)" if (size, label) == (default, "") else ""))
     print(f"[{load()}]")
 
 

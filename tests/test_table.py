@@ -351,3 +351,44 @@ def test_a_mode_that_varies_along_steps_and_combinations_takes_the_general_path(
     assert model._block_codes(arrays, (3, 4), moded) is None
     arrays[model.mode_controls[1]] = np.full((3, 4), np.nan)  # no mode: the general path leaves it out
     assert model._block_codes(arrays, (3, 4), moded) is None
+
+
+@pytest.mark.parametrize("name", ["powersplit", "series"])
+def test_a_step_evaluates_twin_columns_once_and_gives_the_same_table(monkeypatch, name):
+    """Combinations that differ only in a brake's fraction of the braking demand are twins in
+    traction, where the demand is zero and so is every fraction's torque: such a step is
+    evaluated at one column of each set of twins (``table._ColumnTwins``). The table, its
+    infeasible entries and its limit counts (each evaluated entry standing for its twins) are
+    those of evaluating every column."""
+    import ashev.table as table_module
+
+    model, cycle = ashev.assemble(ashev.load_topology(name)), load_cycle("us06_segment")
+    twinned = []
+    rows = table_module._ColumnTwins.rows
+
+    def recording(self, values):
+        found = rows(self, values)
+        twinned.append((int(found.sum()), found.size))
+        return found
+
+    monkeypatch.setattr(table_module._ColumnTwins, "rows", recording)
+    with_twins = build_table(model, cycle)
+    assert 0 < sum(k for k, _ in twinned) < sum(n for _, n in twinned)  # traction steps, and braking ones
+    monkeypatch.setattr(table_module._ColumnTwins, "of", classmethod(lambda cls, values: None))
+    every_column = build_table(model, cycle)
+    assert with_twins.feasible.any() and sum(with_twins.limit_failures.values()) > 0
+    assert_same_table(with_twins, every_column)
+
+
+def test_twin_columns_share_every_value_to_the_bit():
+    from ashev.table import _ColumnTwins
+
+    fixed = np.array([[1.0, 1.0, 2.0, 0.0, -0.0, 1.0]])
+    varying = np.zeros((4, 6))
+    varying[1] = [0.0, 3.0, 0.0, 0.0, 0.0, 5.0]
+    twins = _ColumnTwins.of({"a": fixed, "b": varying})
+    assert list(twins.first) == [0, 2, 3, 4]  # 0.0 and -0.0 are not twins
+    assert list(twins.position) == [0, 0, 1, 2, 3, 0] and list(twins.weights) == [3, 1, 1, 1]
+    assert list(twins.rows({"a": fixed, "b": varying})) == [True, False, True, True]
+    assert _ColumnTwins.of({"a": fixed}) is None  # nothing depends on the step
+    assert _ColumnTwins.of({"a": np.array([[1.0, 2.0]]), "b": np.zeros((3, 2))}) is None  # no twins
