@@ -211,9 +211,13 @@ def prepare_steps(table: LookupTable, cont, disc: DiscreteSpace | None) -> list[
     total = np.zeros(table.feasible.shape)
     for array in table.costs.values():
         total += array
+    # A twin's copy has its first twin's cost and inputs, at a lower combination index: the
+    # merge below would drop it, so it is left out before (a third of a traction step's
+    # entries, with a brake's three fractions).
+    copies = getattr(table, "copies", None)
     steps = []
     for t in range(table.steps):
-        combos = np.flatnonzero(table.feasible[t])
+        combos = np.flatnonzero(table.feasible[t] if copies is None else table.feasible[t] & ~copies[t])
         cost = total[t, combos]
         inputs = _inputs(table, cont, t, combos)
         discrete_inputs = _inputs(table, disc, t, combos)

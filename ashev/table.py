@@ -152,6 +152,9 @@ class LookupTable:
     dt_s: float
     build_s: float = 0.0
     limit_failures: dict[str, int] = field(default_factory=dict)
+    # Where an entry is a copy of an earlier column's at its step (a twin, _ColumnTwins): the
+    # dynamic programme, which keeps one control per set of equal state inputs, skips them.
+    copies: np.ndarray | None = None
 
     @property
     def steps(self) -> int:
@@ -382,6 +385,11 @@ class _ColumnTwins:
         position = rank[np.asarray(position).reshape(-1)]
         return cls(varying, first[order], position, np.bincount(position, minlength=order.size))
 
+    @property
+    def copy(self) -> np.ndarray:
+        """Per column: whether it is not the first of its twins."""
+        return self.first[self.position] != np.arange(self.position.size)
+
     def rows(self, values: Mapping[str, np.ndarray]) -> np.ndarray:
         """The block's steps at which every column's step-dependent values are its twin's."""
         same = None
@@ -502,6 +510,7 @@ def _build(model: Model, cycle: Any, setup: _Setup, hint: FeasibilityHint | None
     failures = {c.dotted(limit.name): 0 for c, limit in limits}
     block = max(1, BLOCK_ENTRIES // max(n_comb, 1))
     twins = _ColumnTwins.of(control_values)
+    copies = None if twins is None else np.zeros((steps, n_comb), dtype=bool)
     for lo in range(0, steps, block):
         hi = min(steps, lo + block)
         values = setup.values(slice(lo, hi))
@@ -514,6 +523,7 @@ def _build(model: Model, cycle: Any, setup: _Setup, hint: FeasibilityHint | None
             if twinned is None or not twinned.any():
                 feasible[lo:hi] = _reduce_block(model, values, setup.solved, limits, kept, failures)
                 continue
+            copies[lo + np.flatnonzero(twinned)] = twins.copy
             for rows, columns in ((np.flatnonzero(twinned), twins.first), (np.flatnonzero(~twinned), None)):
                 if rows.size == 0:
                     continue
@@ -542,6 +552,7 @@ def _build(model: Model, cycle: Any, setup: _Setup, hint: FeasibilityHint | None
         dt_s=float(cycle.dt_s),
         build_s=time.perf_counter() - start,
         limit_failures=failures,
+        copies=copies,
     )
 
 

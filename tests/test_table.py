@@ -379,6 +379,18 @@ def test_a_step_evaluates_twin_columns_once_and_gives_the_same_table(monkeypatch
     assert with_twins.feasible.any() and sum(with_twins.limit_failures.values()) > 0
     assert_same_table(with_twins, every_column)
 
+    # The programme leaves the copies out before it merges equal state inputs: the same steps.
+    from ashev.dp import DPOptions, Problem
+    from ashev.dp_problem import prepare_steps
+
+    assert (with_twins.copies & with_twins.feasible).any() and every_column.copies is None
+    problem = Problem(with_twins, DPOptions(grid={"bat.soc": 11}))
+    for skipped, merged in zip(prepare_steps(with_twins, problem.cont, problem.disc),
+                               prepare_steps(every_column, problem.cont, problem.disc), strict=True):
+        assert np.array_equal(skipped.combos, merged.combos) and np.array_equal(skipped.cost, merged.cost)
+        for a, b in zip(skipped.inputs + skipped.discrete_inputs, merged.inputs + merged.discrete_inputs, strict=True):
+            assert np.array_equal(a, b)
+
 
 def test_twin_columns_share_every_value_to_the_bit():
     from ashev.table import _ColumnTwins
