@@ -368,7 +368,7 @@ class _ColumnTwins:
     weights: np.ndarray
 
     @classmethod
-    def of(cls, control_values: Mapping[str, np.ndarray]) -> "_ColumnTwins | None":
+    def of(cls, control_values: Mapping[str, np.ndarray]) -> _ColumnTwins | None:
         varying = tuple(name for name, array in control_values.items() if array.shape[0] > 1)
         fixed = [array[0] for array in control_values.values() if array.shape[0] == 1]
         width = next(iter(control_values.values())).shape[1] if control_values else 0
