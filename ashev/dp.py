@@ -259,16 +259,15 @@ class Problem:
         falls = None  # whether the cost-to-go of slice g2 never rises (checked when first wanted)
         if (single and step.cost.size >= KEYED_FROM and self.cont is not None and self.cont.shift is None
                 and self.cont.state.ordered_by is not None):
-            falls = dp_kernel.non_increasing(J_next[g2], lbx[g2], ubx[g2], lbJ[g2], ubJ[g2], self.x0, self.h)
+            falls = self._falls(J_next[g2], bounds_next[:, g2])
             kept = self._keyed_cut(step, lbx[g2], ubx[g2]) if falls else None
             if kept is not None:
-                step = Step(step.combos[kept], step.cost[kept], [a[kept] for a in step.inputs], [])
-                nd = nd[:, kept]
+                step, nd = step.controls(kept), nd[:, kept]
         nxt, shift, first, last = self._moves(step)
         cost = step.cost
         if shift is None and single:
             if falls is None:
-                falls = dp_kernel.non_increasing(J_next[g2], lbx[g2], ubx[g2], lbJ[g2], ubJ[g2], self.x0, self.h)
+                falls = self._falls(J_next[g2], bounds_next[:, g2])
             if falls:
                 keep = self._undominated(nxt, cost, lbx[g2], ubx[g2])
                 if not keep.all():
@@ -284,6 +283,12 @@ class Problem:
         else:
             dp_kernel.backward_step(*args, 0, J_out.shape[1])
 
+    def _falls(self, J, bounds) -> bool:
+        """Whether a slice's cost-to-go ``J`` never rises with the state (``bounds``: its lbx,
+        lbJ, ubx, ubJ), so that a control landing higher is no worse."""
+        lbx, lbJ, ubx, ubJ = bounds
+        return dp_kernel.non_increasing(J, lbx, ubx, lbJ, ubJ, self.x0, self.h)
+
     def _keyed_cut(self, step: Step, lo: float, hi: float) -> np.ndarray | None:
         """The controls of ``step`` that may be undominated (indices, ascending), judged from
         the next states of every ``KEYED_STRIDE``-th control in the state's order, and of
@@ -295,7 +300,7 @@ class Problem:
         m = order.size
         sample_at = np.unique(np.r_[np.arange(0, m, KEYED_STRIDE), m - 1])
         rows = order[sample_at]
-        sample = Step(step.combos[rows], step.cost[rows], [a[rows] for a in step.inputs], [])
+        sample = step.controls(rows)
         keep = np.empty(m, dtype=np.bool_)
         unknown = np.empty(self.grid.size, dtype=np.int64)
         cost = np.ascontiguousarray(step.cost[order])
@@ -349,8 +354,7 @@ class Problem:
 
         def best_over(chosen, g2):
             row = np.empty((1, J_out.shape[1]))
-            part = Step(step.combos[chosen], np.ascontiguousarray(step.cost[chosen]), [a[chosen] for a in step.inputs],
-                        [])
+            part = step.controls(chosen)
             self._backward_slice(J_next, bounds_next, part, np.full((1, chosen.size), g2, dtype=np.int64), no_change,
                                  row, chunks)
             return row[0]

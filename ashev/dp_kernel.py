@@ -251,17 +251,11 @@ def keyed_candidates(sample_rows, sample_at, cost, lo, hi, keep, unknown):
             unknown[count] = i
             count += 1
             continue
-        else:
-            first = n_low[i] + n_above[i]  # the first sample inside, or the first after the run
-            if n_in[i] > 0:
-                last = first + n_in[i] - 1
-                a = sample_at[first - 1] + 1 if first > 0 else 0
-                b = sample_at[last + 1] - 1 if last + 1 < S else m - 1
-                c = sample_at[first]  # the first witness
-            else:  # the run, if any, lies between two samples
-                a = sample_at[first - 1] + 1 if first > 0 else 0
-                b = sample_at[first] - 1 if first < S else m - 1
-                c = -1
+        first = n_low[i] + n_above[i]  # the first sample inside, or the first after the run
+        after = first + n_in[i]  # the first sample after the run
+        a = sample_at[first - 1] + 1 if first > 0 else 0  # candidates from
+        b = sample_at[after] - 1 if after < S else m - 1  # candidates to
+        c = sample_at[first] if n_in[i] > 0 else -1  # the first witness (none: the run lies between two samples)
         if a == seen_a and b == seen_b and c == seen_c:
             continue  # neighbouring points mostly share their window
         seen_a, seen_b, seen_c = a, b, c

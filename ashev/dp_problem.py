@@ -60,6 +60,10 @@ class Step:
     inputs: list[np.ndarray]  # inputs of the continuous state's transition, one per input
     discrete_inputs: list[np.ndarray]
 
+    def controls(self, index: np.ndarray) -> Step:
+        """The step's controls ``index``, for the continuous state's kernels (no discrete inputs)."""
+        return Step(self.combos[index], self.cost[index], [a[index] for a in self.inputs], [])
+
 
 @dataclass
 class DPSolution:

@@ -120,6 +120,20 @@ class Block:
         """The block's entries of a 2-D array."""
         return (self.rows,) if self.columns is None else np.ix_(self.rows, self.columns)
 
+    def take(self, array, shape) -> np.ndarray:
+        """``array`` (broadcasting against the 2-D ``shape``) on the block, in its own shape: cut
+        along an axis only where it varies along it."""
+        array = np.asarray(array)
+        if array.ndim == 1:
+            array = array[None, :]
+        if array.ndim != 2:
+            return array
+        if array.shape[0] == shape[0] and shape[0] > 1:
+            array = array[self.rows]
+        if self.columns is not None and array.shape[1] == shape[1] and shape[1] > 1:
+            array = array[:, self.columns]
+        return array
+
 
 class _BlockTaken(dict):
     """Variables on a :class:`Block`: those given, and any driver, taken on first use in its
@@ -135,23 +149,9 @@ class _BlockTaken(dict):
         return name in self or name in self._arrays
 
     def __missing__(self, name):
-        value = _block_of(self._arrays[name], self._block, self._shape)  # KeyError: not a variable
+        value = self._block.take(self._arrays[name], self._shape)  # KeyError: not a variable
         self[name] = value
         return value
-
-
-def _block_of(array, block: Block, shape) -> np.ndarray:
-    """``array`` (broadcasting against the 2-D ``shape``) on ``block``, in its own shape."""
-    array = np.asarray(array)
-    if array.ndim == 1:
-        array = array[None, :]
-    if array.ndim != 2:
-        return array
-    if array.shape[0] == shape[0] and shape[0] > 1:
-        array = array[block.rows]
-    if block.columns is not None and array.shape[1] == shape[1] and shape[1] > 1:
-        array = array[:, block.columns]
-    return array
 
 
 def _unbound(name: str):
@@ -415,7 +415,7 @@ class Model:
             if rows.size == 0 or columns.size == 0 or solution.status != OK:
                 continue
             block = Block(rows, None if columns.size == shape[1] else columns)
-            used = {d: _block_of(arrays[d], block, shape) for d in self._dotted(combo)[0]}
+            used = {d: block.take(arrays[d], shape) for d in self._dotted(combo)[0]}
             yield block, _BlockTaken(arrays, block, shape, self._evaluate_combo(combo, used, params, None))
 
     def _evaluate_combo(self, combo, arrays, params, shape) -> dict[str, np.ndarray]:

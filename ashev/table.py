@@ -19,6 +19,7 @@ import os
 import re
 import time
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any, Mapping
 
 import numpy as np
@@ -318,19 +319,17 @@ def _reduce_block(model: Model, values, solved, limits, kept, failures, weights=
     feasible = np.zeros(size, dtype=bool)
     flat = [np.full(size, np.nan) for _ in kept] if model.mode_controls else []
     for entries, part in groups:
-        block = entries.index if isinstance(entries, Block) else None
-        if block is not None:
+        # The group's entries of the block's arrays, and each entry's column's weight.
+        if isinstance(entries, Block):
+            block = entries.index
             ok = drivers_ok[block]
+            weight = weights if weights is None or entries.columns is None else weights[entries.columns]
         else:
+            block = None
             ok = drivers_ok if entries is None else drivers_ok.reshape(-1)[entries]
+            weight = weights if weights is None or entries is None else weights[entries % shape[-1]]
         for name in solved:
             ok = ok & np.isfinite(part[name]) if part.has(name) else np.zeros_like(ok)
-        weight = None
-        if weights is not None:  # each entry's column's weight, in the group's shape
-            if isinstance(entries, Block):
-                weight = weights if entries.columns is None else weights[entries.columns]
-            else:
-                weight = weights if entries is None else weights[entries % shape[-1]]
         for component, limit in limits:
             passed = np.asarray(limit.margin(*(part[component.dotted(i)] for i in limit.inputs))) >= 0
             failed = ok & ~passed
@@ -385,29 +384,24 @@ class _ColumnTwins:
         position = rank[np.asarray(position).reshape(-1)]
         return cls(varying, first[order], position, np.bincount(position, minlength=order.size))
 
-    @property
+    @cached_property
+    def twin(self) -> np.ndarray:
+        """Per column: the first column of its twins."""
+        return self.first[self.position]
+
+    @cached_property
     def copy(self) -> np.ndarray:
         """Per column: whether it is not the first of its twins."""
-        return self.first[self.position] != np.arange(self.position.size)
+        return self.twin != np.arange(self.twin.size)
 
     def rows(self, values: Mapping[str, np.ndarray]) -> np.ndarray:
         """The block's steps at which every column's step-dependent values are its twin's."""
         same = None
         for name in self.varying:
             bits = np.ascontiguousarray(values[name]).view(np.int64)
-            equal = (bits == bits[:, self.first[self.position]]).all(axis=1)
+            equal = (bits == bits[:, self.twin]).all(axis=1)
             same = equal if same is None else same & equal
         return same
-
-
-def _taken(values: Mapping[str, np.ndarray], rows: np.ndarray, columns: np.ndarray | None) -> dict[str, np.ndarray]:
-    """A block's driver values at some of its steps (``rows``) and combinations (``columns``,
-    ``None``: all), each in its own shape."""
-    out = {}
-    for name, array in values.items():
-        array = array[rows] if array.shape[0] > 1 else array
-        out[name] = array[:, columns] if columns is not None and array.shape[1] > 1 else array
-    return out
 
 
 @dataclass
@@ -529,8 +523,9 @@ def _build(model: Model, cycle: Any, setup: _Setup, hint: FeasibilityHint | None
                     continue
                 width = n_comb if columns is None else columns.size
                 part = [(np.empty((rows.size, width)), name, factor) for _, name, factor in kept]
-                ok = _reduce_block(model, _taken(values, rows, columns), setup.solved, limits, part, failures,
-                                   None if columns is None else twins.weights)
+                taken = Block(rows, columns)
+                ok = _reduce_block(model, {name: taken.take(array, (hi - lo, n_comb)) for name, array in values.items()},
+                                   setup.solved, limits, part, failures, None if columns is None else twins.weights)
                 spread = slice(None) if columns is None else twins.position  # each column from its twin's
                 feasible[lo + rows] = np.broadcast_to(ok, (rows.size, width))[:, spread]
                 for (target, _, _), (values_part, _, _) in zip(kept, part):
