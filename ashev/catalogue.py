@@ -17,6 +17,7 @@ Directories come from the ``ashev_catalogue_dirs`` hook, plus any given by the u
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Iterable
@@ -154,6 +155,32 @@ def load_catalogue(registry: Registry, extra_dirs: Iterable[Path] = ()) -> Catal
     return Catalogue(dict(_LOADED[files].entries))
 
 
+_VALIDATED: dict[tuple, tuple] = {}  # (type, entry's parameters, overrides) -> (what was read, model)
+VALIDATED_KEPT = 512
+
+
+def _validated_parameters(cls: type[Component], entry: CatalogueEntry, overrides: dict[str, Any]):
+    """``cls.Parameters`` of the entry's parameters with ``overrides``, validated once per
+    entry and overrides: a screen builds each topology again at every scale, and validating
+    the maps (every number checked for booleans and text) was a third of a warm
+    evaluation's building of it. The models are frozen, so instances share them. An entry
+    read again, or its parameters dict given new values, is validated afresh."""
+    try:
+        key = (cls, id(entry.parameters), json.dumps(overrides, sort_keys=True)) if overrides else (
+            cls, id(entry.parameters), "")
+    except (TypeError, ValueError):  # overrides JSON cannot write: validate every time
+        return cls.Parameters.model_validate({**entry.parameters, **overrides})
+    values = tuple((name, id(value)) for name, value in entry.parameters.items())
+    known = _VALIDATED.get(key)
+    if known is not None and known[0] is entry.parameters and known[1] == values:
+        return known[2]
+    params = cls.Parameters.model_validate({**entry.parameters, **overrides})
+    if len(_VALIDATED) >= VALIDATED_KEPT:
+        _VALIDATED.clear()
+    _VALIDATED[key] = (entry.parameters, values, params)
+    return params
+
+
 def build_component(
     entry: CatalogueEntry,
     registry: Registry,
@@ -175,7 +202,7 @@ def build_component(
         raise InputError(f"unknown component type {entry.type!r} (registered types: {known})", file=entry.path, field="type")
     cls = registry.component_type(entry.type)
     try:
-        params = cls.Parameters.model_validate({**entry.parameters, **overrides})
+        params = _validated_parameters(cls, entry, overrides)
     except ValidationError as exc:
         first = exc.errors()[0]
         key = str(first["loc"][0]) if first["loc"] else ""

@@ -35,7 +35,8 @@ def symbol_name(dotted: str) -> str:
 
 def dotted_name(symbol: str | sympy.Symbol) -> str:
     """Inverse of :func:`symbol_name`."""
-    return str(symbol).replace("__", ".")
+    # A symbol's name is what str() prints, without the printer (a table asks thousands of times).
+    return (symbol.name if isinstance(symbol, sympy.Symbol) else str(symbol)).replace("__", ".")
 
 
 def exact(value: Any) -> sympy.Expr:
