@@ -48,6 +48,15 @@ PARALLEL_RUN_WORK = 4_000_000_000
 KEYED_FROM = 256
 KEYED_STRIDE = 8
 
+# The pruned kernel judges dominance over blocks of this many grid points (dp_kernel.backward_pruned).
+# Where the cost-to-go rises beyond some state, every control landing there is kept: on the
+# thesis's PNGV stage that kept 97 % of them (against 42 % on the HWFET benchmark's powersplit),
+# so a step whose pruning keeps more than PARTIAL_KEEPS stops it in such steps for the next
+# PARTIAL_PAUSE of them.
+PRUNE_WIDTH = 512
+PARTIAL_KEEPS = 0.9
+PARTIAL_PAUSE = 16
+
 
 class Problem:
     """A dynamic programme built from a lookup table."""
@@ -70,6 +79,7 @@ class Problem:
         self.discrete_values = np.arange(self.disc.size, dtype=float) if self.disc else np.zeros(1)
         self.change = change_matrix(self.disc)
         self.steps = prepare_steps(table, self.cont, self.disc)
+        self._partial_pause = 0  # steps left before the pruning is tried again where the cost-to-go rises
 
     # -- transitions ------------------------------------------------------------------------
     def next_continuous(self, step: Step, x: np.ndarray) -> np.ndarray:
@@ -219,6 +229,7 @@ class Problem:
         T = len(self.steps)
         G, n = self.discrete_values.size, self.grid.size
         start = time.perf_counter()
+        self._partial_pause = 0
         J = np.empty((T + 1, G, n))
         bounds = np.empty((T + 1, 4, G))
         J[T], bounds[T] = self.terminal(free_end)
@@ -247,47 +258,63 @@ class Problem:
 
     def _backward_slice(self, J_next, bounds_next, step, nd, change, J_out, chunks) -> None:
         """``J_out`` from the controls of ``step``; controls given as a table that lead to one
-        slice only are pruned first where the cost-to-go there never rises with the state.
-        Controls given as shifts are not: the shift loop costs less per point than the pruning
-        (0.24 against 0.65 ns here). Where the state orders its controls (``State.ordered_by``)
-        and they are many, a sample of their next states drops most of them before the table
-        of next states is made (:meth:`_keyed_cut`)."""
+        slice only are pruned where the cost-to-go there never rises with the state: over the
+        whole feasible range, or up to where it first rises (controls landing higher are then
+        kept). Controls given as shifts are not: the shift loop costs less per point than the
+        pruning (0.24 against 0.65 ns here). Where the state orders its controls
+        (``State.ordered_by``), they are many and the cost-to-go never rises, a sample of
+        their next states drops most of them before the table of next states is made
+        (:meth:`_keyed_cut`)."""
         lbx, lbJ, ubx, ubJ = bounds_next
         targets = np.unique(nd[nd >= 0]) if nd.size else np.zeros(0, dtype=np.int64)
         g2 = int(targets[0]) if targets.size == 1 else -1
         single = J_out.shape[0] == 1 and step.cost.size > 1 and g2 >= 0
-        falls = None  # whether the cost-to-go of slice g2 never rises (checked when first wanted)
+        top = None  # up to where the cost-to-go of slice g2 never rises (found when first wanted)
         if (single and step.cost.size >= KEYED_FROM and self.cont is not None and self.cont.shift is None
                 and self.cont.state.ordered_by is not None):
-            falls = self._falls(J_next[g2], bounds_next[:, g2])
-            kept = self._keyed_cut(step, lbx[g2], ubx[g2]) if falls else None
+            top = self._falls_until(J_next[g2], bounds_next[:, g2])
+            kept = self._keyed_cut(step, lbx[g2], ubx[g2]) if top >= ubx[g2] else None
             if kept is not None:
                 step, nd = step.controls(kept), nd[:, kept]
         nxt, shift, first, last = self._moves(step)
         cost = step.cost
+        order = None  # the pruning's scan order, where the controls are pruned
         if shift is None and single:
-            if falls is None:
-                falls = self._falls(J_next[g2], bounds_next[:, g2])
-            if falls:
-                keep = self._undominated(nxt, cost, lbx[g2], ubx[g2])
+            if top is None:
+                top = self._falls_until(J_next[g2], bounds_next[:, g2])
+            if top < ubx[g2] and self._partial_pause > 0:
+                self._partial_pause -= 1
+            elif top > lbx[g2]:
+                order = self._prune_order(nxt)
+        parallel = chunks > 1 and J_out.size * cost.size >= PARALLEL_STEP_WORK
+        if order is not None and parallel:
+            # The threads' blocks take the controls left by the whole grid's pruning.
+            if top >= ubx[g2]:
+                keep = self._undominated(nxt, cost, lbx[g2], ubx[g2], order)
                 if not keep.all():
                     nxt, cost, nd = nxt[keep], cost[keep], nd[:, keep]
+            order = None
         m = cost.size
         if shift is None:
             shift, first, last = np.empty(m), np.empty(m, dtype=np.int64), np.empty(m, dtype=np.int64)
             dp_kernel.classify_shifts(nxt, self.grid, shift, first, last)
         args = (J_next, lbx, lbJ, ubx, ubJ, self.x0, self.h, self.grid, nxt, cost, nd, change, J_out, shift, first,
                 last)
-        if chunks > 1 and J_out.size * m >= PARALLEL_STEP_WORK:
+        if order is not None:
+            taken = dp_kernel.backward_pruned(*args, order, lbx[g2], min(top, ubx[g2]), ubx[g2], PRUNE_WIDTH)
+            if top < ubx[g2] and taken > PARTIAL_KEEPS:
+                self._partial_pause = PARTIAL_PAUSE
+        elif parallel:
             dp_kernel.backward_step_parallel(*args, chunks)
         else:
             dp_kernel.backward_step(*args, 0, J_out.shape[1])
 
-    def _falls(self, J, bounds) -> bool:
-        """Whether a slice's cost-to-go ``J`` never rises with the state (``bounds``: its lbx,
-        lbJ, ubx, ubJ), so that a control landing higher is no worse."""
+    def _falls_until(self, J, bounds) -> float:
+        """Up to which state a slice's cost-to-go ``J`` never rises from its lower end
+        (``bounds``: its lbx, lbJ, ubx, ubJ; its upper end where it never rises at all), so
+        that there a control landing higher is no worse."""
         lbx, lbJ, ubx, ubJ = bounds
-        return dp_kernel.non_increasing(J, lbx, ubx, lbJ, ubJ, self.x0, self.h)
+        return float(dp_kernel.falls_until(J, lbx, ubx, lbJ, ubJ, self.x0, self.h))
 
     def _keyed_cut(self, step: Step, lo: float, hi: float) -> np.ndarray | None:
         """The controls of ``step`` that may be undominated (indices, ascending), judged from
@@ -361,11 +388,14 @@ class Problem:
 
         factorised_backward(split, self.change, J_out, best_over)
 
-    def _undominated(self, nxt: np.ndarray, cost: np.ndarray, lo: float, hi: float) -> np.ndarray:
-        """Controls not dominated at any grid point (see :func:`dp_kernel.prune_dominated`)."""
-        keys = np.empty(cost.size)
+    def _prune_order(self, nxt: np.ndarray) -> np.ndarray:
+        """The order in which the pruning scans the controls: the highest landing first."""
+        keys = np.empty(nxt.shape[0])
         dp_kernel.order_keys(nxt, self.grid, keys)
-        order = np.argsort(-keys, kind="stable")
+        return np.argsort(-keys, kind="stable")
+
+    def _undominated(self, nxt: np.ndarray, cost: np.ndarray, lo: float, hi: float, order: np.ndarray) -> np.ndarray:
+        """Controls not dominated at any grid point (see :func:`dp_kernel.prune_dominated`)."""
         keep = np.empty(cost.size, dtype=np.bool_)
         n = self.grid.size
         dp_kernel.prune_dominated(nxt, cost, order, lo, hi, keep, np.empty(n), np.empty(n))

@@ -121,20 +121,22 @@ def classify_shifts(next_state, grid, shift, first, last):
 
 
 @njit(cache=True)
-def non_increasing(J, lo, hi, lo_J, hi_J, x0, h):
-    """Whether the cost-to-go of one slice never rises with the state over [lo, hi]."""
+def falls_until(J, lo, hi, lo_J, hi_J, x0, h):
+    """How far from ``lo`` the cost-to-go of one slice never rises with the state: ``hi``
+    where it never rises over the whole feasible range ``[lo, hi]``, else the grid point where
+    it first rises (below ``lo`` where it rises at once, along the lower boundary line)."""
     inv_h = 1.0 / h
     lo_fast, hi_fast = _fast_range(lo, hi, x0, h, inv_h)
     a = int(round((lo_fast - x0) * inv_h))
     b = int(round((hi_fast - x0) * inv_h))
+    if lo < lo_fast and lo_J < J[a] - 1e-12 * max(1.0, abs(J[a])):
+        return -np.inf
     for j in range(a, b):
         if J[j + 1] > J[j] + 1e-12 * max(1.0, abs(J[j])):
-            return False
-    if lo < lo_fast and lo_J < J[a] - 1e-12 * max(1.0, abs(J[a])):
-        return False
+            return x0 + j * h
     if hi > hi_fast and hi_J > J[b] + 1e-12 * max(1.0, abs(J[b])):
-        return False
-    return True
+        return x0 + b * h
+    return hi
 
 
 @njit(cache=True)
@@ -155,7 +157,6 @@ def order_keys(next_state, grid, keys):
                 break
 
 
-@njit(cache=True)
 def prune_dominated(next_state, cost, order, lo, hi, keep, best, best_state):
     """Mark the controls that are not dominated at some grid point (exact, given a cost-to-go
     that never rises with the state over its feasible range ``[lo, hi]``, which the caller has
@@ -166,25 +167,39 @@ def prune_dominated(next_state, cost, order, lo, hi, keep, best, best_state):
     in ``order`` (highest landing state first); at every grid point the cheapest control so far
     is the witness. A control is kept if at some grid point it is cheaper than the witness or
     lands higher than it, so an order slip keeps a control rather than dropping a needed one.
-    ``best``/``best_state`` are scratch arrays of the grid's length.
+    ``best``/``best_state`` are scratch arrays of the grid's length. (A Python call of the
+    compiled :func:`_prune_columns`, so that it has one signature with
+    :func:`backward_pruned`'s calls.)
     """
-    M, n = next_state.shape
-    for i in range(n):
-        best[i] = np.inf
-        best_state[i] = -np.inf
+    _prune_columns(next_state, cost, order, float(lo), float(hi), float(hi), keep, best, best_state, 0,
+                   int(next_state.shape[1]))
+
+
+@njit(cache=True)
+def _prune_columns(next_state, cost, order, lo, top, hi, keep, best, best_state, i0, i1):
+    """:func:`prune_dominated` judged at the grid points ``[i0, i1)`` only (scratch arrays of
+    at least ``i1 - i0``), for a cost-to-go that never rises over ``[lo, top]`` of its
+    feasible range ``[lo, hi]`` (``top`` a grid point, or ``hi``): dominance is judged among
+    the controls landing there, and one landing above ``top`` is kept."""
+    M = next_state.shape[0]
+    m = i1 - i0
+    for q in range(m):
+        best[q] = np.inf
+        best_state[q] = -np.inf
+    low, high = lo - 1e-12, hi + 1e-12
+    falling = high if top >= hi else top  # no slack past a rise
     for r in range(M):
         k = order[r]
-        row = next_state[k]
+        xs = next_state[k, i0:i1]
         c = cost[k]
         useful = False
-        low, high = lo - 1e-12, hi + 1e-12
-        for i in range(n):  # branch-free, so that the loop vectorises
-            x = row[i]
-            inside = (x >= low) & (x <= high)  # False for NaN (infeasible)
-            cheaper = inside & (c < best[i])
-            useful |= cheaper | (inside & (x > best_state[i]))
-            best[i] = c if cheaper else best[i]
-            best_state[i] = x if cheaper else best_state[i]
+        for q in range(m):  # branch-free, so that the loop vectorises
+            x = xs[q]
+            inside = (x >= low) & (x <= falling)  # False for NaN (infeasible)
+            cheaper = inside & (c < best[q])
+            useful |= cheaper | (inside & (x > best_state[q])) | ((x > falling) & (x <= high))
+            best[q] = c if cheaper else best[q]
+            best_state[q] = x if cheaper else best_state[q]
         keep[k] = useful
 
 
@@ -354,8 +369,15 @@ def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, nex
     that land in a cell holding a boundary line, or past a bound by rounding only, take a
     second pass through :func:`interpolate`.
     """
+    _backward_rows(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, next_discrete, change, J_out, shift,
+                   first, last, np.arange(cost.shape[0]), i0, i1)
+
+
+@njit(cache=True)
+def _backward_rows(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, next_discrete, change, J_out, shift,
+                   first, last, rows, i0, i1):
+    """:func:`backward_step` over the controls ``rows`` only."""
     G, n = J_out.shape
-    M = cost.shape[0]
     tabled = next_state.shape[1] > 0
     inv_h = 1.0 / h
     top = n - 1 - 1e-9
@@ -364,7 +386,8 @@ def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, nex
     cell_offset = np.empty(i1 - i0, dtype=np.int64)
     for gi in range(G):
         best[:] = BIG
-        for k in range(M):
+        for r in range(rows.shape[0]):
+            k = rows[r]
             g2 = next_discrete[gi, k]
             if g2 < 0:
                 continue
@@ -488,6 +511,37 @@ def backward_step(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, nex
             J_out[gi, i] = v if v < LIMIT else BIG
 
 
+@njit(cache=True)
+def backward_pruned(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, next_discrete, change, J_out, shift,
+                    first, last, order, lo, top, hi, width):
+    """:func:`backward_step` for one slice whose cost-to-go never rises with the state over
+    ``[lo, top]`` of its feasible range ``[lo, hi]`` (:func:`falls_until`), in blocks of
+    ``width`` grid points: each block first drops the controls
+    that :func:`prune_dominated` finds dominated at every point of the block (``order`` as
+    there), then takes the rest. Dominance is judged point by point, so a block needs only
+    the controls undominated somewhere in it: fewer than the whole grid needs, and the block's
+    next states are read twice while they are still in the cache. Returns the share of the
+    (control, grid point) pairs the kernel took."""
+    M, n = next_state.shape
+    keep = np.empty(M, dtype=np.bool_)
+    rows = np.empty(M, dtype=np.int64)
+    best = np.empty(width)
+    best_state = np.empty(width)
+    taken = 0
+    for i0 in range(0, n, width):
+        i1 = min(n, i0 + width)
+        _prune_columns(next_state, cost, order, lo, top, hi, keep, best, best_state, i0, i1)
+        count = 0
+        for k in range(M):
+            if keep[k]:
+                rows[count] = k
+                count += 1
+        _backward_rows(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, next_discrete, change, J_out,
+                       shift, first, last, rows[:count], i0, i1)
+        taken += count * (i1 - i0)
+    return taken / max(1, M * n)
+
+
 @njit(cache=True, parallel=True)
 def backward_step_parallel(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, next_discrete, change, J_out,
                            shift, first, last, chunks):
@@ -559,10 +613,12 @@ def _warm_up() -> None:
     shift, first, last = np.zeros(1), np.zeros(1, dtype=np.int64), np.full(1, 2, dtype=np.int64)
     classify_shifts(rows, grid, shift, first, last)
     backward_step(J, *bound, 0.0, 1.0, grid, rows, cost, moves, change, np.empty((1, 3)), shift, first, last, 0, 3)
+    backward_pruned(J, *bound, 0.0, 1.0, grid, rows, cost, moves, change, np.empty((1, 3)), shift, first, last,
+                    np.zeros(1, dtype=np.int64), 0.0, 1.0, 2.0, 2)
     points = np.zeros((1, 1))
     points.flags.writeable = False  # as the forward pass passes them
     evaluate_points(J, *bound, 0.0, 1.0, 0, points, cost, moves, change, np.empty(1), np.empty(1, dtype=np.int64))
-    non_increasing(J[0], 0.0, 2.0, 0.0, 0.0, 0.0, 1.0)
+    falls_until(J[0], 0.0, 2.0, 0.0, 0.0, 0.0, 1.0)
     cheapest_moves(J, change, np.ones((1, 1), dtype=np.bool_), np.empty((1, 3)))
     keys = np.empty(1)
     order_keys(rows, grid, keys)

@@ -368,23 +368,83 @@ def tank_table(tank, seed):
 
 
 def test_dominance_pruning_changes_no_result(monkeypatch):
+    import ashev.dp as dp
+    from ashev import dp_kernel
+
     table = tank_table(Tank(), 23)
     kept = []
-    undominated = Problem._undominated
+    pruned_kernel = dp_kernel.backward_pruned
 
-    def recording(self, nxt, cost, lo, hi):
-        keep = undominated(self, nxt, cost, lo, hi)
-        kept.append((int(keep.sum()), keep.size))
-        return keep
+    def recording(*args):
+        # What each block keeps, judged as the kernel judges it.
+        nxt, cost, order, lo, top, hi, width = args[8], args[9], args[16], args[17], args[18], args[19], args[20]
+        keep = np.empty(cost.size, dtype=np.bool_)
+        for i0 in range(0, nxt.shape[1], width):
+            i1 = min(nxt.shape[1], i0 + width)
+            dp_kernel._prune_columns(nxt, cost, order, lo, top, hi, keep, np.empty(width), np.empty(width), i0, i1)
+            kept.append((int(keep.sum()), keep.size))
+        return pruned_kernel(*args)
 
-    monkeypatch.setattr(Problem, "_undominated", recording)
+    monkeypatch.setattr(dp_kernel, "backward_pruned", recording)
+    monkeypatch.setattr(dp, "PRUNE_WIDTH", 64)
     pruned = Problem(table, DPOptions(grid={"s.x": 201})).solve()
     assert kept and sum(k for k, _ in kept) < 0.75 * sum(m for _, m in kept)  # it did prune
-    monkeypatch.setattr(Problem, "_undominated", lambda self, nxt, cost, lo, hi: np.ones(cost.size, dtype=bool))
+    monkeypatch.setattr(Problem, "_falls_until", lambda self, J, bounds: -np.inf)  # no pruning at all
     full = Problem(table, DPOptions(grid={"s.x": 201})).solve()
-    assert pruned.cost_to_go == pytest.approx(full.cost_to_go, rel=1e-12)
-    assert pruned.cost == pytest.approx(full.cost, rel=1e-12)
+    assert pruned.cost_to_go == full.cost_to_go
+    assert pruned.cost == full.cost
     np.testing.assert_array_equal(pruned.combos, full.combos)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_pruned_kernel_equals_the_plain_kernel(seed):
+    # A cost-to-go that falls up to a grid point and rises beyond it (or falls throughout),
+    # boundary lines inside cells, infeasible entries, rows that shift the state and rows
+    # that do not: the kernel pruning by blocks of grid points gives, bit for bit, the plain
+    # kernel's cost-to-go over all controls, whatever the blocks' width.
+    from ashev import dp_kernel
+
+    rng = np.random.default_rng(seed)
+    n, m = 80, 150
+    grid = np.linspace(0.0, 1.0, n)
+    x0, h = float(grid[0]), float(grid[1] - grid[0])
+    lo, hi = 0.05 + 0.02 * rng.random(), 0.9 + 0.05 * rng.random()
+    J = np.cumsum(rng.uniform(0.0, 1.0, n))[::-1].copy()
+    rise_at = int(rng.integers(20, 70)) if seed % 3 else n  # every third: no rise
+    J[rise_at:] = J[rise_at - 1] + np.cumsum(rng.uniform(0.0, 0.5, n - rise_at))
+    J = J[None, :]
+    lbx, ubx = np.array([lo]), np.array([hi])
+    lbJ = np.array([np.interp(lo, grid, J[0]) + 0.01])
+    ubJ = np.array([np.interp(hi, grid, J[0]) + (0.01 if rise_at < n else -0.01)])
+    top = dp_kernel.falls_until(J[0], lo, hi, lbJ[0], ubJ[0], x0, h)
+    assert (top >= hi) == (rise_at == n)
+    shift = rng.uniform(-0.15, 0.15, m)
+    nxt = grid[None, :] + shift[:, None] * (1.0 + rng.uniform(0.0, 0.5, m)[:, None] * grid[None, :])
+    plain = rng.random(m) < 0.3
+    nxt[plain] = grid[None, :] + shift[plain, None]  # exact shifts: the shift loop
+    nxt[rng.random((m, n)) < 0.1] = np.nan
+    cost = rng.uniform(0.0, 2.0, m)
+    nd = np.zeros((1, m), dtype=np.int64)
+    change = np.zeros((1, 1))
+    first_k, last_k, shifts = np.empty(m, dtype=np.int64), np.empty(m, dtype=np.int64), np.empty(m)
+    dp_kernel.classify_shifts(nxt, grid, shifts, first_k, last_k)
+    keys = np.empty(m)
+    dp_kernel.order_keys(nxt, grid, keys)
+    order = np.argsort(-keys, kind="stable")
+    expected = np.empty((1, n))
+    args = (J, lbx, lbJ, ubx, ubJ, x0, h, grid, nxt, cost, nd, change)
+    dp_kernel.backward_step(*args, expected, shifts, first_k, last_k, 0, n)
+    assert (expected < dp_kernel.LIMIT).sum() > n / 2
+    for width in (1, 7, 32, n):
+        out = np.full((1, n), -1.0)
+        dp_kernel.backward_pruned(*args, out, shifts, first_k, last_k, order, lo, min(top, hi), hi, width)
+        np.testing.assert_array_equal(out, expected)
+    keep, kept = np.empty(m, dtype=np.bool_), 0
+    for i0 in range(0, n, 8):  # the pruning had something to do
+        dp_kernel._prune_columns(nxt, cost, order, lo, min(top, hi), hi, keep, np.empty(8), np.empty(8), i0,
+                                 min(n, i0 + 8))
+        kept += keep.sum()
+    assert kept < 0.6 * m * len(range(0, n, 8))
 
 
 class OrderedTank(Tank):
