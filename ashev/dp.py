@@ -97,8 +97,9 @@ class Problem:
     # -- terminal condition -----------------------------------------------------------------
     def open_bounds(self, J: np.ndarray) -> np.ndarray:
         """Feasible range of every slice with no boundary line: the whole grid."""
-        G = self.discrete_values.size
-        return np.array([np.full(G, self.grid[0]), J[:, 0], np.full(G, self.grid[-1]), J[:, -1]])
+        bounds = np.empty((4, self.discrete_values.size))
+        bounds[0], bounds[1], bounds[2], bounds[3] = self.grid[0], J[:, 0], self.grid[-1], J[:, -1]
+        return bounds
 
     def terminal(self, free: bool):
         G, n = self.discrete_values.size, self.grid.size
@@ -160,7 +161,7 @@ class Problem:
         """
         bounds = self.open_bounds(J_t)
         G, n = J_t.shape
-        if self.cont is None or step.combos.size == 0 or (np.all(J_t[:, 0] < LIMIT) and np.all(J_t[:, -1] < LIMIT)):
+        if self.cont is None or step.combos.size == 0 or (J_t[:, 0].max() < LIMIT and J_t[:, -1].max() < LIMIT):
             return bounds  # every slice feasible at both ends of the grid: no edge inside it
         lbx_n, _, ubx_n, _ = bounds_next
         edges: dict[bool, np.ndarray] = {}  # step t+1's edge of every slice, by side, once asked

@@ -90,3 +90,27 @@ def test_no_traceback_from_the_installed_command(write_yaml):
 def test_missing_file(capsys):
     assert main(["equations", "no/such/topology.yaml"]) == 2
     assert "no/such/topology.yaml: file not found" in capsys.readouterr().err
+
+
+def test_parameters_are_validated_once_per_entry_and_overrides():
+    # A screen builds each topology again at every scale: the entry's parameters are
+    # validated once, and what is kept follows the entry and the overrides.
+    import dataclasses
+
+    from ashev.catalogue import build_component, load_catalogue
+    from ashev.errors import InputError
+    from ashev.plugins import default_registry
+
+    registry = default_registry()
+    entry = load_catalogue(registry)["final_drive_3_93"]
+    first, again = build_component(entry, registry, "fd"), build_component(entry, registry, "fd2", scale=1.0)
+    assert first.parameters is again.parameters
+    assert build_component(entry, registry, "fd", overrides={"ratio": 4.1}).parameters.ratio == 4.1
+    assert first.parameters.ratio == 3.93
+    for _ in range(2):  # a refusal is not kept as a result
+        with pytest.raises(InputError, match="boolean"):
+            build_component(entry, registry, "fd", overrides={"ratio": True})
+    edited = dataclasses.replace(entry, parameters={**entry.parameters, "ratio": 3.5})
+    assert build_component(edited, registry, "fd").parameters.ratio == 3.5
+    edited.parameters["ratio"] = 3.7  # the same dict given a new value
+    assert build_component(edited, registry, "fd").parameters.ratio == 3.7
