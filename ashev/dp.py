@@ -49,10 +49,10 @@ KEYED_FROM = 256
 KEYED_STRIDE = 8
 
 # The pruned kernel judges dominance over blocks of this many grid points (dp_kernel.backward_pruned).
-# Where the cost-to-go rises beyond some state, every control landing there is kept: on the
-# thesis's PNGV stage that kept 97 % of them (against 42 % on the HWFET benchmark's powersplit),
-# so a step whose pruning keeps more than PARTIAL_KEEPS stops it in such steps for the next
-# PARTIAL_PAUSE of them.
+# Where the cost-to-go falls and then rises, dominance is judged on either side, and controls
+# landing where it does neither are kept. A step whose pruning keeps more than PARTIAL_KEEPS of
+# the controls there stops it in such steps for the next PARTIAL_PAUSE of them (with the falling
+# side alone, the thesis's PNGV stage kept 97 % in such steps).
 PRUNE_WIDTH = 512
 PARTIAL_KEEPS = 0.9
 PARTIAL_PAUSE = 16
@@ -283,9 +283,10 @@ class Problem:
         if shift is None and single:
             if top is None:
                 top = self._falls_until(J_next[g2], bounds_next[:, g2])
+            bottom = ubx[g2] if top >= ubx[g2] else self._rises_from(J_next[g2], bounds_next[:, g2])
             if top < ubx[g2] and self._partial_pause > 0:
                 self._partial_pause -= 1
-            elif top > lbx[g2]:
+            elif top > lbx[g2] or bottom < ubx[g2]:
                 order = self._prune_order(nxt)
         parallel = chunks > 1 and J_out.size * cost.size >= PARALLEL_STEP_WORK
         if order is not None and parallel:
@@ -302,13 +303,20 @@ class Problem:
         args = (J_next, lbx, lbJ, ubx, ubJ, self.x0, self.h, self.grid, nxt, cost, nd, change, J_out, shift, first,
                 last)
         if order is not None:
-            taken = dp_kernel.backward_pruned(*args, order, lbx[g2], min(top, ubx[g2]), ubx[g2], PRUNE_WIDTH)
+            taken = dp_kernel.backward_pruned(*args, order, lbx[g2], min(top, ubx[g2]), bottom, ubx[g2], PRUNE_WIDTH)
             if top < ubx[g2] and taken > PARTIAL_KEEPS:
                 self._partial_pause = PARTIAL_PAUSE
         elif parallel:
             dp_kernel.backward_step_parallel(*args, chunks)
         else:
             dp_kernel.backward_step(*args, 0, J_out.shape[1])
+
+    def _rises_from(self, J, bounds) -> float:
+        """From which state up to its upper end a slice's cost-to-go never falls (its lower
+        end where it never falls at all; ``inf`` where it falls at the upper end), so that
+        there a control landing lower is no worse."""
+        lbx, lbJ, ubx, ubJ = bounds
+        return float(dp_kernel.rises_from(J, lbx, ubx, lbJ, ubJ, self.x0, self.h))
 
     def _falls_until(self, J, bounds) -> float:
         """Up to which state a slice's cost-to-go ``J`` never rises from its lower end

@@ -140,6 +140,26 @@ def falls_until(J, lo, hi, lo_J, hi_J, x0, h):
 
 
 @njit(cache=True)
+def rises_from(J, lo, hi, lo_J, hi_J, x0, h):
+    """From which state up to ``hi`` the cost-to-go of one slice never falls (the mirror of
+    :func:`falls_until`): ``lo`` where it never falls over the whole feasible range
+    ``[lo, hi]``, else the grid point where it last falls (``inf`` where it falls at the very
+    end, along the upper boundary line)."""
+    inv_h = 1.0 / h
+    lo_fast, hi_fast = _fast_range(lo, hi, x0, h, inv_h)
+    a = int(round((lo_fast - x0) * inv_h))
+    b = int(round((hi_fast - x0) * inv_h))
+    if hi > hi_fast and hi_J < J[b] - 1e-12 * max(1.0, abs(J[b])):
+        return np.inf
+    for j in range(b, a, -1):
+        if J[j - 1] > J[j] + 1e-12 * max(1.0, abs(J[j])):
+            return x0 + j * h
+    if lo < lo_fast and lo_J > J[a] + 1e-12 * max(1.0, abs(J[a])):
+        return x0 + a * h
+    return lo
+
+
+@njit(cache=True)
 def order_keys(next_state, grid, keys):
     """A key per control that orders controls by how far they move the state: the change of
     state at the grid point nearest the middle where the control is feasible (-inf if it is
@@ -171,23 +191,27 @@ def prune_dominated(next_state, cost, order, lo, hi, keep, best, best_state):
     compiled :func:`_prune_columns`, so that it has one signature with
     :func:`backward_pruned`'s calls.)
     """
-    _prune_columns(next_state, cost, order, float(lo), float(hi), float(hi), keep, best, best_state, 0,
+    _prune_columns(next_state, cost, order, float(lo), float(hi), float(hi), float(hi), keep, best, best_state, 0,
                    int(next_state.shape[1]))
 
 
 @njit(cache=True)
-def _prune_columns(next_state, cost, order, lo, top, hi, keep, best, best_state, i0, i1):
+def _prune_columns(next_state, cost, order, lo, top, bottom, hi, keep, best, best_state, i0, i1):
     """:func:`prune_dominated` judged at the grid points ``[i0, i1)`` only (scratch arrays of
     at least ``i1 - i0``), for a cost-to-go that never rises over ``[lo, top]`` of its
-    feasible range ``[lo, hi]`` (``top`` a grid point, or ``hi``): dominance is judged among
-    the controls landing there, and one landing above ``top`` is kept."""
+    feasible range ``[lo, hi]`` and never falls over ``[bottom, hi]`` (``top`` and ``bottom``
+    grid points, :func:`falls_until` and :func:`rises_from`; ``top = hi``: it never rises).
+    Below ``top`` a control is dominated by one that costs no more and lands no lower; above
+    both ``top`` and ``bottom``, by one that costs no more and lands no higher (a second scan,
+    in the reverse order); a control landing between the two is kept."""
     M = next_state.shape[0]
     m = i1 - i0
+    low, high = lo - 1e-12, hi + 1e-12
+    falling = high if top >= hi else top  # no slack past a rise
+    rising = low if bottom <= lo else bottom
     for q in range(m):
         best[q] = np.inf
         best_state[q] = -np.inf
-    low, high = lo - 1e-12, hi + 1e-12
-    falling = high if top >= hi else top  # no slack past a rise
     for r in range(M):
         k = order[r]
         xs = next_state[k, i0:i1]
@@ -197,7 +221,26 @@ def _prune_columns(next_state, cost, order, lo, top, hi, keep, best, best_state,
             x = xs[q]
             inside = (x >= low) & (x <= falling)  # False for NaN (infeasible)
             cheaper = inside & (c < best[q])
-            useful |= cheaper | (inside & (x > best_state[q])) | ((x > falling) & (x <= high))
+            between = (x > falling) & (x < rising) & (x <= high)
+            useful |= cheaper | (inside & (x > best_state[q])) | between
+            best[q] = c if cheaper else best[q]
+            best_state[q] = x if cheaper else best_state[q]
+        keep[k] = useful
+    if top >= hi or rising > high:
+        return
+    for q in range(m):
+        best[q] = np.inf
+        best_state[q] = np.inf
+    for r in range(M - 1, -1, -1):  # the lowest landing first
+        k = order[r]
+        xs = next_state[k, i0:i1]
+        c = cost[k]
+        useful = keep[k]
+        for q in range(m):
+            x = xs[q]
+            inside = (x >= rising) & (x > falling) & (x <= high)
+            cheaper = inside & (c < best[q])
+            useful |= cheaper | (inside & (x < best_state[q]))
             best[q] = c if cheaper else best[q]
             best_state[q] = x if cheaper else best_state[q]
         keep[k] = useful
@@ -513,10 +556,11 @@ def _backward_rows(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, ne
 
 @njit(cache=True)
 def backward_pruned(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, next_discrete, change, J_out, shift,
-                    first, last, order, lo, top, hi, width):
+                    first, last, order, lo, top, bottom, hi, width):
     """:func:`backward_step` for one slice whose cost-to-go never rises with the state over
-    ``[lo, top]`` of its feasible range ``[lo, hi]`` (:func:`falls_until`), in blocks of
-    ``width`` grid points: each block first drops the controls
+    ``[lo, top]`` of its feasible range ``[lo, hi]`` and never falls over ``[bottom, hi]``
+    (:func:`falls_until`, :func:`rises_from`), in blocks of ``width`` grid points: each block
+    first drops the controls
     that :func:`prune_dominated` finds dominated at every point of the block (``order`` as
     there), then takes the rest. Dominance is judged point by point, so a block needs only
     the controls undominated somewhere in it: fewer than the whole grid needs, and the block's
@@ -530,7 +574,7 @@ def backward_pruned(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, cost, n
     taken = 0
     for i0 in range(0, n, width):
         i1 = min(n, i0 + width)
-        _prune_columns(next_state, cost, order, lo, top, hi, keep, best, best_state, i0, i1)
+        _prune_columns(next_state, cost, order, lo, top, bottom, hi, keep, best, best_state, i0, i1)
         count = 0
         for k in range(M):
             if keep[k]:
@@ -614,11 +658,12 @@ def _warm_up() -> None:
     classify_shifts(rows, grid, shift, first, last)
     backward_step(J, *bound, 0.0, 1.0, grid, rows, cost, moves, change, np.empty((1, 3)), shift, first, last, 0, 3)
     backward_pruned(J, *bound, 0.0, 1.0, grid, rows, cost, moves, change, np.empty((1, 3)), shift, first, last,
-                    np.zeros(1, dtype=np.int64), 0.0, 1.0, 2.0, 2)
+                    np.zeros(1, dtype=np.int64), 0.0, 1.0, 1.5, 2.0, 2)
     points = np.zeros((1, 1))
     points.flags.writeable = False  # as the forward pass passes them
     evaluate_points(J, *bound, 0.0, 1.0, 0, points, cost, moves, change, np.empty(1), np.empty(1, dtype=np.int64))
     falls_until(J[0], 0.0, 2.0, 0.0, 0.0, 0.0, 1.0)
+    rises_from(J[0], 0.0, 2.0, 0.0, 0.0, 0.0, 1.0)
     cheapest_moves(J, change, np.ones((1, 1), dtype=np.bool_), np.empty((1, 3)))
     keys = np.empty(1)
     order_keys(rows, grid, keys)

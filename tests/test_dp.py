@@ -377,11 +377,12 @@ def test_dominance_pruning_changes_no_result(monkeypatch):
 
     def recording(*args):
         # What each block keeps, judged as the kernel judges it.
-        nxt, cost, order, lo, top, hi, width = args[8], args[9], args[16], args[17], args[18], args[19], args[20]
+        nxt, cost, order, lo, top, bottom, hi, width = args[8], args[9], *args[16:22]
         keep = np.empty(cost.size, dtype=np.bool_)
         for i0 in range(0, nxt.shape[1], width):
             i1 = min(nxt.shape[1], i0 + width)
-            dp_kernel._prune_columns(nxt, cost, order, lo, top, hi, keep, np.empty(width), np.empty(width), i0, i1)
+            dp_kernel._prune_columns(nxt, cost, order, lo, top, bottom, hi, keep, np.empty(width), np.empty(width), i0,
+                                     i1)
             kept.append((int(keep.sum()), keep.size))
         return pruned_kernel(*args)
 
@@ -396,12 +397,12 @@ def test_dominance_pruning_changes_no_result(monkeypatch):
     np.testing.assert_array_equal(pruned.combos, full.combos)
 
 
-@pytest.mark.parametrize("seed", range(6))
+@pytest.mark.parametrize("seed", range(10))
 def test_pruned_kernel_equals_the_plain_kernel(seed):
-    # A cost-to-go that falls up to a grid point and rises beyond it (or falls throughout),
-    # boundary lines inside cells, infeasible entries, rows that shift the state and rows
-    # that do not: the kernel pruning by blocks of grid points gives, bit for bit, the plain
-    # kernel's cost-to-go over all controls, whatever the blocks' width.
+    # A cost-to-go that falls throughout, falls and then rises, falls, rises and falls again,
+    # or rises at once; boundary lines inside cells, infeasible entries, rows that shift the
+    # state and rows that do not: the kernel pruning by blocks of grid points gives, bit for
+    # bit, the plain kernel's cost-to-go over all controls, whatever the blocks' width.
     from ashev import dp_kernel
 
     rng = np.random.default_rng(seed)
@@ -409,15 +410,24 @@ def test_pruned_kernel_equals_the_plain_kernel(seed):
     grid = np.linspace(0.0, 1.0, n)
     x0, h = float(grid[0]), float(grid[1] - grid[0])
     lo, hi = 0.05 + 0.02 * rng.random(), 0.9 + 0.05 * rng.random()
+    shape = ("falls", "valley", "valley", "two valleys", "rises")[seed % 5]
     J = np.cumsum(rng.uniform(0.0, 1.0, n))[::-1].copy()
-    rise_at = int(rng.integers(20, 70)) if seed % 3 else n  # every third: no rise
-    J[rise_at:] = J[rise_at - 1] + np.cumsum(rng.uniform(0.0, 0.5, n - rise_at))
+    if shape == "rises":
+        J = J[::-1].copy()
+    elif shape != "falls":
+        at = int(rng.integers(20, 60))
+        J[at:] = J[at - 1] + np.cumsum(rng.uniform(0.0, 0.5, n - at))
+        if shape == "two valleys":
+            again = int(rng.integers(at + 5, 75))
+            J[again:] = J[again - 1] - np.cumsum(rng.uniform(0.0, 0.2, n - again))
     J = J[None, :]
     lbx, ubx = np.array([lo]), np.array([hi])
-    lbJ = np.array([np.interp(lo, grid, J[0]) + 0.01])
-    ubJ = np.array([np.interp(hi, grid, J[0]) + (0.01 if rise_at < n else -0.01)])
+    lbJ = np.array([np.interp(lo, grid, J[0]) + (0.01 if shape != "rises" else -0.01)])
+    ubJ = np.array([np.interp(hi, grid, J[0]) + (0.01 if shape in ("valley", "rises") else -0.01)])
     top = dp_kernel.falls_until(J[0], lo, hi, lbJ[0], ubJ[0], x0, h)
-    assert (top >= hi) == (rise_at == n)
+    bottom = dp_kernel.rises_from(J[0], lo, hi, lbJ[0], ubJ[0], x0, h)
+    assert (top >= hi) == (shape == "falls") and (bottom <= lo) == (shape == "rises")
+    assert (bottom < hi) == (shape in ("valley", "rises"))
     shift = rng.uniform(-0.15, 0.15, m)
     nxt = grid[None, :] + shift[:, None] * (1.0 + rng.uniform(0.0, 0.5, m)[:, None] * grid[None, :])
     plain = rng.random(m) < 0.3
@@ -437,11 +447,11 @@ def test_pruned_kernel_equals_the_plain_kernel(seed):
     assert (expected < dp_kernel.LIMIT).sum() > n / 2
     for width in (1, 7, 32, n):
         out = np.full((1, n), -1.0)
-        dp_kernel.backward_pruned(*args, out, shifts, first_k, last_k, order, lo, min(top, hi), hi, width)
+        dp_kernel.backward_pruned(*args, out, shifts, first_k, last_k, order, lo, min(top, hi), bottom, hi, width)
         np.testing.assert_array_equal(out, expected)
     keep, kept = np.empty(m, dtype=np.bool_), 0
     for i0 in range(0, n, 8):  # the pruning had something to do
-        dp_kernel._prune_columns(nxt, cost, order, lo, min(top, hi), hi, keep, np.empty(8), np.empty(8), i0,
+        dp_kernel._prune_columns(nxt, cost, order, lo, min(top, hi), bottom, hi, keep, np.empty(8), np.empty(8), i0,
                                  min(n, i0 + 8))
         kept += keep.sum()
     assert kept < 0.6 * m * len(range(0, n, 8))
