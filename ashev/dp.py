@@ -132,7 +132,7 @@ class Problem:
             nxt = np.asarray(self.cont.transition(x, self.dt, *inputs), dtype=float)
             residual = targets - nxt
             moving = np.abs(residual) > tolerance  # False for NaN: infeasible, stays NaN
-            if not np.any(moving):
+            if not moving.any():
                 break
             x = np.where(moving, x + residual, x)
         return np.where(np.abs(residual) <= tolerance, x, np.nan)
@@ -166,14 +166,17 @@ class Problem:
         lbx_n, _, ubx_n, _ = bounds_next
         edges: dict[bool, np.ndarray] = {}  # step t+1's edge of every slice, by side, once asked
         wanted = []  # (slice, low side, the cell the edge lies in, controls, their targets)
+        feasible = J_t < LIMIT
+        any_feasible = feasible.any(axis=1)
+        first_feasible = feasible.argmax(axis=1)
+        last_feasible = n - 1 - feasible[:, ::-1].argmax(axis=1)
         for gi in range(G):
-            finite = np.flatnonzero(J_t[gi] < LIMIT)
-            if finite.size == 0:
+            if not any_feasible[gi]:
                 bounds[0, gi], bounds[2, gi] = self.grid[-1], self.grid[0]  # empty until shown otherwise
             allowed = np.flatnonzero(nd[gi] >= 0)
             for low in (True, False):
-                if finite.size:
-                    f = finite[0] if low else finite[-1]
+                if any_feasible[gi]:
+                    f = int(first_feasible[gi] if low else last_feasible[gi])
                     if (low and f == 0) or (not low and f == n - 1):
                         continue
                     region = (self.grid[f - 1], self.grid[f]) if low else (self.grid[f], self.grid[f + 1])
@@ -187,7 +190,7 @@ class Problem:
                                            for g in range(J_next.shape[0])])
                 targets = edges[low][nd[gi, allowed]]
                 ok = np.isfinite(targets)
-                if np.any(ok):
+                if ok.any():
                     wanted.append((gi, low, region, allowed[ok], targets[ok]))
         if not wanted:
             return bounds
@@ -199,7 +202,7 @@ class Problem:
             start += ks.size
             points = points[np.isfinite(points) & (points > region[0]) & (points < region[1])]
             if points.size:
-                points = np.unique(points)
+                points = _distinct(points)
                 candidates.setdefault(gi, []).append((low, points if low else points[::-1]))
         for gi, sides in candidates.items():
             # The outermost feasible candidate: usually the outermost one, so both sides'
@@ -481,16 +484,24 @@ class Problem:
         return int(np.argmin(cost))
 
 
+def _distinct(points: np.ndarray) -> np.ndarray:
+    """``np.unique`` of a short float array (NaN-free), without its overhead."""
+    points = np.sort(points)
+    if points.size > 1:
+        points = points[np.concatenate(([True], points[1:] != points[:-1]))]
+    return points
+
+
 def _edge(J_row: np.ndarray, grid: np.ndarray, lower: float, upper: float, *, low: bool) -> float:
     """Lowest (or highest) feasible state of one slice: its boundary line if that lies beyond
     the feasible grid points, else the outermost feasible grid point; NaN for an empty slice."""
     if lower > upper:
         return np.nan
-    finite = np.flatnonzero(J_row < LIMIT)
+    finite = J_row < LIMIT
     boundary = lower if low else upper
-    if finite.size == 0:
+    if not finite.any():
         return float(boundary)
-    on_grid = float(grid[finite[0] if low else finite[-1]])
+    on_grid = float(grid[finite.argmax() if low else finite.size - 1 - finite[::-1].argmax()])
     return min(on_grid, float(boundary)) if low else max(on_grid, float(boundary))
 
 

@@ -144,12 +144,16 @@ class Battery(Component):
             _soc_table(grid, props[0], props[1], props[2], props[3], props[4], np.ascontiguousarray(power[0]),
                        float(dt_s), p.inverter_efficiency, p.coulombic_efficiency, self.capacity_ah(), voltage, out)
             return out.T  # (states, powers), stored by power
-        soc_b, power_b = np.broadcast_arrays(soc, power)
-        flat_soc = np.ascontiguousarray(soc_b.ravel())
+        if soc.ndim == 1 and soc.shape == power.shape:  # pairs already (the boundary lines' preimages)
+            flat_soc, flat_power, shape = np.ascontiguousarray(soc), np.ascontiguousarray(power), soc.shape
+        else:
+            soc_b, power_b = np.broadcast_arrays(soc, power)
+            flat_soc, flat_power, shape = (np.ascontiguousarray(soc_b.ravel()), np.ascontiguousarray(power_b.ravel()),
+                                           soc_b.shape)
         out = np.empty(flat_soc.size)
-        _soc_pairs(flat_soc, np.ascontiguousarray(power_b.ravel()), self._properties(flat_soc), float(dt_s),
-                   p.inverter_efficiency, p.coulombic_efficiency, self.capacity_ah(), voltage, out)
-        return out.reshape(soc_b.shape)
+        _soc_pairs(flat_soc, flat_power, self._properties(flat_soc), float(dt_s), p.inverter_efficiency,
+                   p.coulombic_efficiency, self.capacity_ah(), voltage, out)
+        return out.reshape(shape)
 
     @property
     def _pack_tables(self) -> tuple:
