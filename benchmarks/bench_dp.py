@@ -32,8 +32,11 @@ shared node), against its quiet time in the same run:
 
 Every figure line ends with the 1-minute load before it was measured, flagged above 0.3.
 
+``--repeat N`` times ashev's one-state solves (fixed voltage and SOC-dependent) N times and
+reports the fastest: the first solve of a process runs 10-20 % slower here than the later ones.
+
     python benchmarks/bench_dp.py [--points 2001] [--skip-baseline] [--two-state-grid 201x51 | --skip-two-state]
-                                  [--skip-on-off] [--skip-contention]
+                                  [--skip-on-off] [--skip-contention] [--repeat 1]
 """
 
 from __future__ import annotations
@@ -122,6 +125,8 @@ def main() -> None:
     parser.add_argument("--skip-two-state", action="store_true")
     parser.add_argument("--skip-on-off", action="store_true")
     parser.add_argument("--skip-contention", action="store_true")
+    parser.add_argument("--repeat", type=int, default=1,
+                        help="time ashev's one-state solves this many times and report the fastest")
     args = parser.parse_args()
     if not args.skip_two_state:
         two_state(*(int(v) for v in args.two_state_grid.lower().split("x")))
@@ -144,17 +149,20 @@ def main() -> None:
     for label, variant in (("soc_dependent", None), ("nominal_voltage", "nominal")):
         before = f"[{load()}]"
         options = DPOptions(grid={"bat.soc": args.points}, variant=variant, terminal_weight=weights)
-        start = time.perf_counter()
-        problem = Problem(table, options)
-        prepare = time.perf_counter() - start
-        solution = problem.solve()
-        dp_s = prepare + solution.backward_s + solution.forward_s
+        runs = []
+        for _ in range(args.repeat):  # the fastest of them (the same solution every time)
+            start = time.perf_counter()
+            problem = Problem(table, options)
+            prepare = time.perf_counter() - start
+            solution = problem.solve()
+            runs.append((prepare + solution.backward_s + solution.forward_s, prepare, problem, solution))
+        dp_s, prepare, problem, solution = min(runs, key=lambda run: run[0])
         print(f"{label}: pruned controls per step {np.mean([s.combos.size for s in problem.steps]):.0f}; "
               f"prepare {prepare:.3f} s, backward {solution.backward_s:.3f} s, forward {solution.forward_s:.3f} s; "
               f"fuel {solution.cost:.3f} g, cost-to-go {solution.cost_to_go:.6f}, "
               f"final SOC {solution.states['bat.soc'][-1]:.5f}")
         if args.skip_baseline:
-            lines.append(f"dp_s={dp_s:.3f} {before}")
+            lines.append(f"dp_s={dp_s:.3f} repeat={args.repeat} {before}")
             continue
         reference = Problem(table, options)
         base_solution, backward, forward = baseline_solve(reference, table)
@@ -162,7 +170,7 @@ def main() -> None:
         same = abs(base_solution.cost_to_go - solution.cost_to_go) <= 1e-6 * abs(base_solution.cost_to_go)
         print(f"{label}: baseline backward {backward:.3f} s, forward {forward:.3f} s, "
               f"cost-to-go {base_solution.cost_to_go:.6f}")
-        lines.append(f"dp_s={dp_s:.3f} baseline_s={baseline_s:.3f} ratio={baseline_s / dp_s:.1f} "
+        lines.append(f"dp_s={dp_s:.3f} repeat={args.repeat} baseline_s={baseline_s:.3f} ratio={baseline_s / dp_s:.1f} "
                      f"same_optimum={'true' if same else 'false'} {before}")
     print(f"soc_dependent: {lines[0]}")
     print(lines[1])
