@@ -270,8 +270,8 @@ class Problem:
         their next states drops most of them before the table of next states is made
         (:meth:`_keyed_cut`)."""
         lbx, lbJ, ubx, ubJ = bounds_next
-        targets = np.unique(nd[nd >= 0]) if nd.size else np.zeros(0, dtype=np.int64)
-        g2 = int(targets[0]) if targets.size == 1 else -1
+        lands = nd[nd >= 0]
+        g2 = int(lands[0]) if lands.size and (lands == lands[0]).all() else -1  # the one slice all controls lead to
         single = J_out.shape[0] == 1 and step.cost.size > 1 and g2 >= 0
         top = None  # up to where the cost-to-go of slice g2 never rises (found when first wanted)
         if (single and step.cost.size >= KEYED_FROM and self.cont is not None and self.cont.shift is None
@@ -337,7 +337,9 @@ class Problem:
         key = np.asarray(self.cont.state.ordered_by(*step.inputs), dtype=float)
         order = np.lexsort((step.cost, key))
         m = order.size
-        sample_at = np.unique(np.r_[np.arange(0, m, KEYED_STRIDE), m - 1])
+        sample_at = np.arange(0, m, KEYED_STRIDE)
+        if sample_at[-1] != m - 1:
+            sample_at = np.append(sample_at, m - 1)
         rows = order[sample_at]
         sample = step.controls(rows)
         keep = np.empty(m, dtype=np.bool_)
