@@ -282,23 +282,23 @@ class Problem:
                 step, nd = step.controls(kept), nd[:, kept]
         nxt, shift, first, last = self._moves(step)
         cost = step.cost
-        order = None  # the pruning's scan order, where the controls are pruned
+        order = None  # the pruning's scan order, where the kernel prunes the controls
+        parallel = chunks > 1 and J_out.size * cost.size >= PARALLEL_STEP_WORK
         if shift is None and single:
             if top is None:
                 top = self._falls_until(J_next[g2], bounds_next[:, g2])
-            bottom = ubx[g2] if top >= ubx[g2] else self._rises_from(J_next[g2], bounds_next[:, g2])
-            if top < ubx[g2] and self._partial_pause > 0:
+            if parallel:
+                # The threads' blocks take the controls left by the whole grid's pruning.
+                if top >= ubx[g2]:
+                    keep = self._undominated(nxt, cost, lbx[g2], ubx[g2], self._prune_order(nxt))
+                    if not keep.all():
+                        nxt, cost, nd = nxt[keep], cost[keep], nd[:, keep]
+            elif top < ubx[g2] and self._partial_pause > 0:
                 self._partial_pause -= 1
-            elif top > lbx[g2] or bottom < ubx[g2]:
-                order = self._prune_order(nxt)
-        parallel = chunks > 1 and J_out.size * cost.size >= PARALLEL_STEP_WORK
-        if order is not None and parallel:
-            # The threads' blocks take the controls left by the whole grid's pruning.
-            if top >= ubx[g2]:
-                keep = self._undominated(nxt, cost, lbx[g2], ubx[g2], order)
-                if not keep.all():
-                    nxt, cost, nd = nxt[keep], cost[keep], nd[:, keep]
-            order = None
+            else:
+                bottom = ubx[g2] if top >= ubx[g2] else self._rises_from(J_next[g2], bounds_next[:, g2])
+                if top > lbx[g2] or bottom < ubx[g2]:
+                    order = self._prune_order(nxt)
         m = cost.size
         if shift is None:
             shift, first, last = np.empty(m), np.empty(m, dtype=np.int64), np.empty(m, dtype=np.int64)
