@@ -125,7 +125,7 @@ def main() -> None:
     parser.add_argument("--skip-two-state", action="store_true")
     parser.add_argument("--skip-on-off", action="store_true")
     parser.add_argument("--skip-contention", action="store_true")
-    parser.add_argument("--repeat", type=int, default=1,
+    parser.add_argument("--repeat", type=run_count, default=1,
                         help="time ashev's one-state solves this many times and report the fastest")
     args = parser.parse_args()
     if not args.skip_two_state:
@@ -178,6 +178,13 @@ def main() -> None:
         on_off(args.points)
     if not args.skip_contention:
         contention(table, DPOptions(grid={"bat.soc": args.points}, variant="nominal", terminal_weight=weights))
+
+
+def run_count(text: str) -> int:
+    value = int(text)  # argparse reports a ValueError as an invalid value, in one line
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"needs at least 1 run, got {value}")
+    return value
 
 
 def contention(table, options: DPOptions, repeats: int = 3) -> None:
