@@ -26,7 +26,7 @@ from . import dp_kernel
 from .dp_grid import PARALLEL_STEP_WORK, GridProblem, parallel_chunks
 from .dp_problem import (  # noqa: F401  (the programme's shared parts, importable from here too)
     DiscreteSpace, DPOptions, DPSolution, StateSpec, Step, _inputs, all_state_specs, change_cost_steps, change_costs,
-    change_matrix, factorise, factorised_backward, next_discrete, prepare_steps, state_specs,
+    change_matrix, discrete_step, factorise, factorised_backward, next_discrete, prepare_steps, state_specs,
 )
 from .errors import InputError
 from .table import LookupTable
@@ -246,8 +246,10 @@ class Problem:
         chunks = parallel_chunks(self.steps, G, n, PARALLEL_RUN_WORK)
         for t in iterator:
             step = self.steps[t]
-            nd = next_states[t] = self.next_discrete(step)
-            split = factorise(nd) if G > 1 else None
+            nd, split = discrete_step(self.disc, self.dt, step)
+            next_states[t] = nd
+            if G == 1:
+                split = None
             if split is None:
                 self._backward_slice(J[t + 1], bounds[t + 1], step, nd, self.change, J[t], chunks)
             else:

@@ -27,8 +27,8 @@ import numba
 from numba import njit, prange
 
 from . import dp_kernel
-from .dp_problem import (DiscreteSpace, DPOptions, DPSolution, StateSpec, Step, change_matrix, factorise,
-                         factorised_backward, next_discrete, prepare_steps)
+from .dp_problem import (DiscreteSpace, DPOptions, DPSolution, StateSpec, Step, change_matrix, discrete_step,
+                         factorised_backward, input_classes, next_discrete, prepare_steps)
 from .errors import InputError
 
 # The backward step runs on numba's threads only in a long programme (discrete states x grid
@@ -43,7 +43,7 @@ BIG = dp_kernel.BIG
 LIMIT = dp_kernel.LIMIT
 SNAP = 1e-9  # landing this close to a grid point (in cells) counts as on it
 WINDOW_PENALTY = 100.0
-HUGE_PAGES_FROM = 64 << 20  # bytes: a cost-to-go this large asks for huge pages
+LARGE_COST_TO_GO = 4 << 20  # bytes: numpy's buffer asks for huge pages from here (see cost_to_go_array)
 
 
 @njit(cache=True, inline="always")
@@ -76,15 +76,11 @@ def cell_positions(next_state, x0, h, n, index, weight):
 
 
 @njit(cache=True)
-def cell_positions_by_control(next_state_t, x0, h, n, index_t, weight_t):
-    """:func:`cell_positions` of next states held by control, ``next_state_t[d, k, i]``, into
-    ``index_t``/``weight_t`` of that layout (the two-state kernels'); grid values beyond
-    ``n[d]`` are left as they are."""
-    D, m, points = next_state_t.shape
-    for d in range(D):
-        count = min(points, n[d])
-        for k in range(m):
-            _row_cells(next_state_t[d, k], index_t[d, k], weight_t[d, k], count, x0[d], h[d], n[d] - 1)
+def cells_by_row(values, x0, h, n, index, weight):
+    """The cells and weights (see :func:`_row_cells`) of one state's next values from its
+    ``n`` grid values, ``values[k, i]`` by control (or class of controls)."""
+    for r in range(values.shape[0]):
+        _row_cells(values[r], index[r], weight[r], values.shape[1], x0, h, n - 1)
 
 
 @njit(cache=True, inline="always")
@@ -252,6 +248,162 @@ def factorised_rows_2d(J_next, index_t, weight_t, n, cost, controls, starts, tar
             row[r_start * n1 + q] = v if v < LIMIT else BIG
 
 
+@njit(cache=True, inline="always")
+def _columns(J, cells, weights, n1, j_start, j_stop, F, runs):
+    """``F``'s rows ``[j_start, j_stop)``: row ``j`` of the cost-to-go ``J`` interpolated at the
+    second state's cells and weights of one class of controls (BIG where a used corner is
+    infeasible or the state leaves its grid), as :func:`_control_rows` walks them: by runs of
+    one offset, or gathered where there are many."""
+    count = 0
+    i1 = 0
+    while i1 < n1:
+        if cells[i1] < 0:
+            i1 += 1
+            continue
+        o = cells[i1] - i1
+        runs[0, count] = i1
+        i1 += 1
+        while i1 < n1 and cells[i1] >= 0 and cells[i1] - i1 == o:
+            i1 += 1
+        runs[1, count] = i1
+        runs[2, count] = o
+        count += 1
+    for j0 in range(j_start, j_stop):
+        row = J[j0 * n1:(j0 + 1) * n1]
+        out = F[j0 * n1:(j0 + 1) * n1]
+        out[:] = BIG
+        if count > 8:
+            for i1 in range(n1):
+                j1 = cells[i1]
+                if j1 >= 0:
+                    out[i1] = _linear_value(row[j1], row[j1 + 1], weights[i1])
+            continue
+        for r in range(count):
+            qa, qb, o = runs[0, r], runs[1, r], runs[2, r]
+            v0 = row[qa + o:qb + o]
+            v1 = row[qa + o + 1:qb + o + 1]
+            ws = weights[qa:qb]
+            part = out[qa:qb]
+            for p in range(qb - qa):
+                part[p] = _linear_value(v0[p], v1[p], ws[p])
+
+
+@njit(cache=True, inline="always")
+def _linear_value(v0, v1, w):
+    """Linear interpolation at weight ``w``, BIG where a corner in use is infeasible."""
+    u0 = v0 if w < 1.0 else 0.0
+    u1 = v1 if w > 0.0 else 0.0
+    return BIG if max(u0, u1) >= LIMIT else (1.0 - w) * u0 + w * u1
+
+
+@njit(cache=True, inline="always")
+def _falls_until(F, n1, j_start, j_stop):
+    """The last row ``r`` of ``F``'s rows ``[j_start, j_stop)`` such that every column falls
+    or stays from ``j_start`` to ``r`` (BIG, infeasible, only below feasible values)."""
+    for j in range(j_start, j_stop - 1):
+        low = F[j * n1:(j + 1) * n1]
+        high = F[(j + 1) * n1:(j + 2) * n1]
+        rises = False
+        for i1 in range(n1):
+            rises |= high[i1] > low[i1]
+        if rises:
+            return j
+    return j_stop - 1
+
+
+@njit(cache=True)
+def factorised_columns_2d(J_next, index0, weight0, n, cells1, weights1, cost, controls, starts, targets, classes,
+                          change, allowed, J_out, r_start, r_stop):
+    """A factorised two-state step (:func:`ashev.dp_problem.factorise`) over the first state's
+    rows ``[r_start, r_stop)`` where controls share their second state's transition (a
+    capacitor's few powers beside a battery's many): ``cells1``/``weights1`` are each class's
+    cells ``(classes, n1)``, and group ``i``, ``controls[starts[i]:starts[i + 1]]``, leads to
+    ``targets[i]`` with class ``classes[i]`` (the groups of one target adjacent). Each target's
+    cheapest over its groups, then every present state's cheapest allowed move, as
+    :func:`ashev.dp_kernel.cheapest_moves` (its rows of ``J_out`` written while the targets'
+    rows are in the cache).
+
+    A class's cost-to-go is first interpolated along the second state, ``F`` (each row of the
+    grid at the class's cells, :func:`_columns`); a control's value is then a linear
+    interpolation between two rows of ``F``, contiguous, with no gather and no per-point
+    weight. That is the bilinear value (the same corners, added in another order). A used
+    corner that is infeasible is BIG in ``F``, and a weight in use is at least ``SNAP``, so
+    such a value is at least ``SNAP * BIG``, above ``LIMIT``, and made BIG at the end."""
+    n0, n1 = n[0], n[1]
+    size = (r_stop - r_start) * n1
+    G = J_out.shape[0]
+    W = np.full((G, size), BIG)
+    reached = np.zeros(G, dtype=np.bool_)
+    F = np.empty(n0 * n1)
+    runs = np.empty((3, n1), dtype=np.int64)
+    highest = np.empty(r_stop - r_start)  # per row, the highest landing of the cheaper controls where F falls
+    for group in range(targets.size):
+        first, stop = starts[group], starts[group + 1]
+        lo, hi = n0, -1  # the rows of F this group's controls reach from these rows
+        for q in range(first, stop):
+            cells = index0[controls[q]]
+            for i0 in range(r_start, r_stop):
+                j0 = cells[i0]
+                if j0 >= 0:
+                    lo = min(lo, j0)
+                    hi = max(hi, j0)
+        if hi < 0:
+            continue
+        g2 = targets[group]
+        reached[g2] = True
+        best = W[g2]
+        b = classes[group]
+        _columns(J_next[g2], cells1[b], weights1[b], n1, lo, hi + 2, F, runs)
+        top = _falls_until(F, n1, lo, hi + 2)
+        highest[:] = -1.0
+        for q in range(first, stop):  # by cost
+            k = controls[q]
+            ck = cost[k]
+            for i0 in range(r_start, r_stop):
+                j0 = index0[k, i0]
+                if j0 < 0:
+                    continue
+                w0 = weight0[k, i0]
+                at = j0 + w0
+                if at <= top:  # where F falls, a control that lands no higher than a cheaper one adds nothing
+                    if at <= highest[i0 - r_start]:
+                        continue
+                    highest[i0 - r_start] = at
+                a = 1.0 - w0
+                f0 = F[j0 * n1:(j0 + 1) * n1]
+                f1 = F[(j0 + 1) * n1:(j0 + 2) * n1]
+                out = best[(i0 - r_start) * n1:(i0 - r_start + 1) * n1]
+                for i1 in range(n1):
+                    v = ck + a * f0[i1] + w0 * f1[i1]
+                    o = out[i1]
+                    out[i1] = v if v < o else o
+    for g in range(G):
+        out = J_out[g, r_start * n1:r_stop * n1]
+        out[:] = BIG
+        for g2 in range(G):
+            if not (allowed[g, g2] and reached[g2]):
+                continue
+            c = change[g, g2]
+            row = W[g2]
+            for q in range(size):
+                v = c + row[q]
+                o = out[q]
+                out[q] = v if v < o else o
+        for q in range(size):
+            v = out[q]
+            out[q] = v if v < LIMIT else BIG
+
+
+@njit(cache=True, parallel=True)
+def factorised_columns_2d_parallel(J_next, index0, weight0, n, cells1, weights1, cost, controls, starts, targets,
+                                   classes, change, allowed, J_out, chunks):
+    """:func:`factorised_columns_2d` over ``chunks`` blocks of the first state's rows on numba's threads."""
+    rows = n[0]
+    for c in prange(chunks):
+        factorised_columns_2d(J_next, index0, weight0, n, cells1, weights1, cost, controls, starts, targets, classes,
+                              change, allowed, J_out, c * rows // chunks, (c + 1) * rows // chunks)
+
+
 @njit(cache=True, parallel=True)
 def factorised_rows_2d_parallel(J_next, index_t, weight_t, n, cost, controls, starts, targets, W, chunks):
     """:func:`factorised_rows_2d` over ``chunks`` blocks of the first state's rows on numba's threads."""
@@ -354,19 +506,17 @@ def best_control(J_next, index, weight, strides, cost, next_discrete, change, g)
 
 
 def cost_to_go_array(shape: tuple[int, ...]) -> np.ndarray:
-    """An empty float array for the whole programme's cost-to-go, asking the kernel for huge
-    pages where it is large: the backward pass writes each step's slice once, and 4 KiB pages
-    cost a fault each on first write (at 201 x 51 points, ten discrete states and 1,369 steps,
-    1.1 GB: 270,000 faults; the step that first wrote each slice took 2.1 s over UDDS in small
-    pages, 1.0 s in huge ones)."""
+    """An empty float array for the whole programme's cost-to-go: where it is large, a private
+    anonymous mapping in small pages, not numpy's buffer. numpy asks the kernel for huge pages
+    for a buffer of 4 MiB or more, and here a huge page's first write cost far more than the
+    4 KiB pages' faults: the two-state benchmark (1.1 GB at 201 x 51 points, ten discrete
+    states, 1,369 steps) took 5.6-6.6 s with numpy's buffer or a mapping with huge pages
+    asked for, 4.2-7.3 s with the shared mapping of before, and 3.6-3.8 s with this one
+    (``benchmarks/bench_dp.py``, three runs each, alternated)."""
     size = int(np.prod(shape)) * 8
-    if size < HUGE_PAGES_FROM or not hasattr(mmap, "MADV_HUGEPAGE"):
+    if size < LARGE_COST_TO_GO:
         return np.empty(shape)
-    buffer = mmap.mmap(-1, size)
-    try:
-        buffer.madvise(mmap.MADV_HUGEPAGE)
-    except OSError:  # a kernel without transparent huge pages: small pages, as np.empty
-        pass
+    buffer = mmap.mmap(-1, size, flags=mmap.MAP_PRIVATE | mmap.MAP_ANONYMOUS)
     return np.frombuffer(buffer, dtype=float).reshape(shape)
 
 
@@ -396,29 +546,44 @@ class GridProblem:
             start += len(spec.state.inputs)
 
     # -- transitions ------------------------------------------------------------------------
-    def next_states(self, step: Step, points: list[np.ndarray], *, by_control: bool = False) -> np.ndarray:
-        """``out[d, i, k]``: state d's next value from ``points[d][i]`` under control k; with
-        ``by_control``, ``out[d, k, i]``, as the two-state kernels read them (a transition that
-        returns its table by control, the transpose of ``(points, m)``, is then copied once,
-        not transposed twice)."""
+    def next_states(self, step: Step, points: list[np.ndarray]) -> np.ndarray:
+        """``out[d, i, k]``: state d's next value from ``points[d][i]`` under control k."""
         m, P = step.combos.size, max(p.size for p in points)
-        out = np.full((len(self.conts), m, P) if by_control else (len(self.conts), P, m), np.nan)
+        out = np.full((len(self.conts), P, m), np.nan)
         for d, spec in enumerate(self.conts):
             inputs = [a[None, :] for a in step.inputs[self.input_slices[d]]]
-            value = np.asarray(spec.transition(points[d][:, None], self.dt, *inputs), dtype=float)
-            if by_control:
-                out[d, :, :points[d].size] = value.T
-            else:
-                out[d, :points[d].size] = value
+            out[d, :points[d].size] = np.asarray(spec.transition(points[d][:, None], self.dt, *inputs), dtype=float)
         return out
 
-    def positions_by_control(self, step: Step) -> tuple[np.ndarray, np.ndarray]:
-        """The cells and weights of the step's next states from the grids, by control, ``(D, m,
-        points)``."""
-        nxt = self.next_states(step, self.grids, by_control=True)
-        index = np.full(nxt.shape, -1, dtype=np.int64)
-        weight = np.zeros(nxt.shape)
-        cell_positions_by_control(nxt, self.x0, self.h, self.n, index, weight)
+    def state_cells(self, step: Step, d: int) -> tuple[np.ndarray, np.ndarray, tuple | None]:
+        """State ``d``'s cells and weights from its grid by control, ``(controls, n_d)``, as
+        the two-state kernels read them. Where controls with equal inputs to the state
+        (:func:`input_classes`) are at most half of them, the transition is computed once per
+        class: then the rows are the classes', with the class of each control and the first
+        control of each class; else that is ``None``."""
+        spec, m, n = self.conts[d], step.combos.size, int(self.n[d])
+        inputs = step.inputs[self.input_slices[d]]
+        shared = None
+        if inputs and m > 1:
+            klass, first = input_classes(inputs)
+            shared = (klass, first) if 2 * first.size <= m else None
+        args = [a[None, shared[1]] if shared else a[None, :] for a in inputs]
+        value = np.asarray(spec.transition(self.grids[d][:, None], self.dt, *args), dtype=float)
+        # by control; a transition that returns its table by control (the transpose of (points, m)) is not copied
+        value = np.ascontiguousarray(np.broadcast_to(value, (n, first.size if shared else m)).T)
+        index = np.empty(value.shape, dtype=np.int64)
+        weight = np.empty(value.shape)
+        cells_by_row(value, self.x0[d], self.h[d], n, index, weight)
+        return index, weight, shared
+
+    def by_control(self, cells: list, m: int) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`state_cells` of every state as one array per control, ``(D, m, points)``."""
+        index = np.full((len(cells), m, int(self.n.max())), -1, dtype=np.int64)
+        weight = np.zeros(index.shape)
+        for d, (cells_d, weights_d, shared) in enumerate(cells):
+            n = int(self.n[d])
+            index[d, :, :n] = cells_d[shared[0]] if shared else cells_d
+            weight[d, :, :n] = weights_d[shared[0]] if shared else weights_d
         return index, weight
 
     def next_discrete(self, step: Step) -> np.ndarray:
@@ -471,16 +636,20 @@ class GridProblem:
         next_states: list = [None] * T  # each step's next discrete states, again in the forward pass
         for t in iterator:
             step = self.steps[t]
-            nd = next_states[t] = self.next_discrete(step)
-            split = factorise(nd) if G > 1 else None
+            nd, split = discrete_step(self.disc, self.dt, step)
+            next_states[t] = nd
             if two:  # cells by control, as the two-state kernels read them
-                index, weight = self.positions_by_control(step)
-                if split is None:
-                    backward(J[t + 1], index, weight, self.n, self.strides, step.cost, nd, self.change, J[t], chunks,
-                             controls_first=True)
-                else:
-                    self._factorised_2d(J[t + 1], index, weight, step.cost, split, J[t], chunks)
+                cells = [self.state_cells(step, d) for d in range(2)]
+                if split is None or not self._columns_2d(J[t + 1], cells, step.cost, split, J[t], chunks):
+                    index, weight = self.by_control(cells, step.combos.size)
+                    if split is None:
+                        backward(J[t + 1], index, weight, self.n, self.strides, step.cost, nd, self.change, J[t],
+                                 chunks, controls_first=True)
+                    else:
+                        self._factorised_2d(J[t + 1], index, weight, step.cost, split, J[t], chunks)
                 continue
+            if G == 1:
+                split = None
             index, weight = self.positions(self.next_states(step, self.grids))
             if split is None:
                 backward(J[t + 1], index, weight, self.n, self.strides, step.cost, nd, self.change, J[t], chunks)
@@ -524,6 +693,35 @@ class GridProblem:
         else:
             factorised_rows_2d(J_next, index_t, weight_t, self.n, cost, controls, starts, targets, W, 0, int(self.n[0]))
         dp_kernel.cheapest_moves(W, self.change, allowed, J_out)
+
+    def _columns_2d(self, J_next, cells, cost, split, J_out, chunks) -> bool:
+        """A factorised two-state step by the column kernel (:func:`factorised_columns_2d`)
+        where the second state's classes of controls (:meth:`state_cells`) make groups of two
+        controls or more on average, a group being the controls to one discrete state in one
+        class: the cost-to-go is interpolated along the second state once per group instead of
+        once per control. False, with nothing done, where they do not."""
+        (index0, weight0, shared0), (cells1, weights1, shared1) = cells
+        if shared1 is None:
+            return False
+        target, allowed = split
+        used = np.flatnonzero(target >= 0)
+        klass = shared1[0]
+        controls = used[np.lexsort((cost[used], klass[used], target[used]))]  # each group by cost
+        to, of = target[controls], klass[controls]
+        new = np.ones(controls.size, dtype=bool)
+        new[1:] = (to[1:] != to[:-1]) | (of[1:] != of[:-1])
+        if 2 * np.count_nonzero(new) > controls.size:
+            return False
+        if shared0 is not None:  # rows by control
+            index0, weight0 = index0[shared0[0]], weight0[shared0[0]]
+        starts = np.append(np.flatnonzero(new), controls.size).astype(np.int64)
+        args = (J_next, index0, weight0, self.n, cells1, weights1, cost, controls, starts, to[new], of[new],
+                self.change, allowed, J_out)
+        if chunks > 1 and J_out.shape[1] * controls.size >= PARALLEL_STEP_WORK:
+            factorised_columns_2d_parallel(*args, min(chunks, int(self.n[0])))
+        else:
+            factorised_columns_2d(*args, 0, int(self.n[0]))
+        return True
 
     def _value_at(self, J0, x: np.ndarray, g: int) -> float:
         """Interpolated cost-to-go of the state vector ``x`` in discrete state ``g``."""

@@ -240,11 +240,45 @@ def prepare_steps(table: LookupTable, cont, disc: DiscreteSpace | None) -> list[
     return steps
 
 
+def input_classes(inputs: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """Controls whose inputs to a state are equal share its transition (a capacitor's few
+    powers among a step's hundreds of controls): the class of each control, numbered in the
+    order of the inputs, and the first control of each class."""
+    m = inputs[0].size
+    if m == 0:
+        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
+    order = np.lexsort(inputs[::-1])
+    stacked = np.stack([a[order] for a in inputs])
+    new = np.ones(m, dtype=bool)
+    new[1:] = np.any(stacked[:, 1:] != stacked[:, :-1], axis=0)
+    klass = np.empty(m, dtype=np.int64)
+    klass[order] = np.cumsum(new) - 1
+    return klass, order[new]
+
+
 def next_discrete(disc: DiscreteSpace | None, dt: float, step: Step) -> np.ndarray:
     """Index of the next discrete state for every (discrete state, control), -1 if not allowed."""
     if disc is None:
         return np.zeros((1, step.combos.size), dtype=np.int64)
     return disc.transition(dt, step.discrete_inputs, step.combos.size)
+
+
+def discrete_step(disc: DiscreteSpace | None, dt: float, step: Step) -> tuple[np.ndarray, tuple | None]:
+    """The step's next discrete states (:func:`next_discrete`) and their :func:`factorise`,
+    each found once per class of controls with equal discrete inputs where that halves the
+    columns (a gear and an engine's on/off take a few values among a step's hundreds of
+    controls); the same arrays as found per control, a transition being elementwise."""
+    m = step.combos.size
+    if disc is None:  # one discrete state: every control stays in it
+        return np.zeros((1, m), dtype=np.int64), (np.zeros(m, dtype=np.int64), np.ones((1, 1), dtype=bool))
+    if step.discrete_inputs and m > 16:
+        klass, first = input_classes(step.discrete_inputs)
+        if 2 * first.size <= m:
+            moves = disc.transition(dt, [a[first] for a in step.discrete_inputs], first.size)
+            split = factorise(moves)
+            return np.ascontiguousarray(moves[:, klass]), None if split is None else (split[0][klass], split[1])
+    nd = next_discrete(disc, dt, step)
+    return nd, factorise(nd)
 
 
 def change_matrix(disc: DiscreteSpace | None) -> np.ndarray:
@@ -266,11 +300,16 @@ def factorise(nd: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
         return None
     G = nd.shape[0]
     allowed = np.zeros((G, G), dtype=bool)
-    for g2 in np.unique(target[target >= 0]):
-        columns = valid[:, target == g2]
-        if np.any(columns != columns[:, :1]):
+    used = np.flatnonzero(target >= 0)
+    if used.size:
+        # Each control's column of allowed present states must be its target's first one.
+        order = used[np.argsort(target[used], kind="stable")]
+        first = np.ones(order.size, dtype=bool)
+        first[1:] = target[order[1:]] != target[order[:-1]]
+        heads = order[first]
+        if np.any(valid[:, order] != valid[:, heads[np.cumsum(first) - 1]]):
             return None
-        allowed[:, g2] = columns[:, 0]
+        allowed[:, target[heads]] = valid[:, heads]
     return target, allowed
 
 

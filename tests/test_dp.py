@@ -536,7 +536,7 @@ def test_two_discrete_states_with_change_costs_equal_enumeration(seed, factorise
     table, combos = make_table([storage, engine, gear], rng, 4, {
         ("s.x", "s.u"): [-1, 0, 1], ("e.on", "e.chosen"): [0, 1], ("g.gear", "g.choice"): [0, 1, 2]}, infeasible=0.15)
     if not factorised:  # the general kernel, with the change cost per (state, next state)
-        monkeypatch.setattr("ashev.dp.factorise", lambda nd: None)
+        monkeypatch.setattr("ashev.dp_problem.factorise", lambda nd: None)
     solution = solve(table, DPOptions(grid={"s.x": 11}, tolerance=1e-9))
 
     best = np.inf

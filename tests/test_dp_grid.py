@@ -217,3 +217,107 @@ def test_the_factorised_two_state_step_equals_the_plain_one(seed, monkeypatch):
         problem._factorised_2d(J, index_t, weight_t, cost, split, factorised, chunks)
         np.testing.assert_array_equal(factorised >= dp_grid.LIMIT, plain >= dp_grid.LIMIT)
         np.testing.assert_allclose(factorised, plain, rtol=1e-14, atol=0)
+
+
+def random_column_step(rng, falling):
+    """A two-state step whose controls share their second state's transition in a few classes
+    (a capacitor's powers), each leading to one discrete state: the column kernel's input, and
+    the same step by control, as the row kernels read it."""
+    from ashev import dp_grid
+    from ashev.dp_problem import factorise
+
+    n = np.array([13, 7], dtype=np.int64)
+    G, m, B = 3, 48, 4
+    J = rng.uniform(0.0, 5.0, (G, 13, 7))
+    if falling:  # where the cost-to-go falls along the first state the kernel prunes: mostly here
+        J = -np.sort(-J, axis=1)
+        J[:, :2][rng.random((G, 2, 7)) < 0.5] = dp_grid.BIG  # infeasible below only: it still falls
+        J[:, 10:, 3] += np.arange(3) * 2.0  # rises at the top in one column: no pruning above row 10
+    else:
+        J[rng.random(J.shape) < 0.2] = dp_grid.BIG
+    J = J.reshape(G, -1)
+    klass = rng.integers(0, B, m)
+    cells1 = np.empty((B, 7), dtype=np.int64)
+    for b in range(B):  # runs of one offset, and points off the grid
+        near = np.arange(7) + rng.integers(-2, 2) + (np.arange(7) >= rng.integers(0, 7))
+        near[rng.random(7) < 0.15] = -1
+        cells1[b] = np.where(near > 5, -1, np.maximum(near, -1))
+    weights1 = rng.uniform(0.0, 1.0, (B, 7))
+    index0 = np.minimum(np.arange(13)[None, :] + rng.integers(-3, 2, (m, 1)) + rng.integers(0, 2, (m, 13)), 11)
+    index0[index0 < 0] = -1
+    index0[rng.random(index0.shape) < 0.1] = -1
+    weight0 = rng.uniform(0.0, 1.0, (m, 13))
+    for w in (weights1, weight0):
+        w[rng.random(w.shape) < 0.25] = 0.0
+        w[rng.random(w.shape) < 0.1] = 1.0
+    cost = np.round(rng.uniform(0.0, 1.0, m), 1)  # ties in cost too
+    target = rng.integers(-1, G, m)
+    allowed = rng.random((G, G)) < 0.7
+    nd = np.where(allowed[:, np.maximum(target, 0)] & (target >= 0)[None, :], target[None, :], -1)
+    split = factorise(nd)
+    first = np.array([np.flatnonzero(klass == b)[0] for b in range(B)])
+    cells = [(index0, weight0, None), (cells1, weights1, (klass, first))]
+    index_t = np.full((2, m, 13), -1, dtype=np.int64)
+    weight_t = np.zeros((2, m, 13))
+    index_t[0], weight_t[0] = index0, weight0
+    index_t[1, :, :7], weight_t[1, :, :7] = cells1[klass], weights1[klass]
+    change = rng.uniform(0.0, 0.2, (G, G))
+    return n, J, cells, index_t, weight_t, cost, nd, split, change
+
+
+@pytest.mark.parametrize("falling", [True, False])
+@pytest.mark.parametrize("seed", range(4))
+def test_the_column_kernel_equals_the_row_kernel(seed, falling, monkeypatch):
+    # Controls in a few classes of the second state's transition: the column kernel (the
+    # cost-to-go interpolated along the second state once per class and discrete state, then
+    # between two of its rows per control, and pruned where it falls along the first state)
+    # against the plain row kernel over every (present state, control), serial and by row
+    # blocks on threads. Infeasible corners with and without weight, weights snapped to 0 and
+    # 1, points off both grids, ties in cost. The corners are added in another order: equal
+    # to rounding, and infeasible at the same points.
+    from ashev import dp_grid
+
+    rng = np.random.default_rng(300 + seed)
+    n, J, cells, index_t, weight_t, cost, nd, split, change = random_column_step(rng, falling)
+    assert split is not None
+    plain = np.empty((3, 91))
+    dp_grid.backward_rows_2d(J, index_t, weight_t, n, cost, nd, change, plain, 0, 13)
+    assert (plain < dp_grid.LIMIT).any() and (plain >= dp_grid.LIMIT).any()
+    problem = object.__new__(dp_grid.GridProblem)
+    problem.n, problem.change = n, change
+    monkeypatch.setattr(dp_grid, "PARALLEL_STEP_WORK", 0)  # a small step on threads too
+    for chunks in (1, 3):
+        columns = np.full((3, 91), -1.0)
+        assert problem._columns_2d(J, cells, cost, split, columns, chunks)
+        np.testing.assert_array_equal(columns >= dp_grid.LIMIT, plain >= dp_grid.LIMIT)
+        np.testing.assert_allclose(columns, plain, rtol=1e-14, atol=0)
+
+
+def test_the_column_kernel_is_left_where_classes_do_not_pay():
+    # Every control in a class of its own: no interpolation along the second state is shared,
+    # so the column kernel declines and leaves the step to the row kernels.
+    from ashev import dp_grid
+
+    rng = np.random.default_rng(7)
+    n, J, cells, index_t, weight_t, cost, nd, split, change = random_column_step(rng, True)
+    m = cost.size
+    alone = [cells[0], (cells[1][0][cells[1][2][0]], cells[1][1][cells[1][2][0]], (np.arange(m), np.arange(m)))]
+    problem = object.__new__(dp_grid.GridProblem)
+    problem.n, problem.change = n, change
+    untouched = np.full((3, 91), -1.0)
+    assert not problem._columns_2d(J, alone, cost, split, untouched, 1)
+    assert (untouched == -1.0).all()
+
+
+def test_controls_with_equal_inputs_share_a_class():
+    from ashev.dp_problem import input_classes
+
+    rng = np.random.default_rng(11)
+    inputs = [rng.integers(0, 3, 200).astype(float), rng.integers(0, 2, 200).astype(float)]
+    klass, first = input_classes(inputs)
+    pairs = np.stack(inputs, axis=1)
+    same_inputs = np.all(pairs[:, None, :] == pairs[None, :, :], axis=2)
+    np.testing.assert_array_equal(klass[:, None] == klass[None, :], same_inputs)
+    assert first.size == 6 and np.array_equal(klass[first], np.arange(6))
+    for b, k in enumerate(first):  # the first control of its class
+        assert k == np.flatnonzero(klass == b)[0]
