@@ -14,7 +14,7 @@ re-scaling a component or changing a runtime parameter reuses it.
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from typing import Sequence
 
 import sympy
