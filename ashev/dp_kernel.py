@@ -621,6 +621,29 @@ def cheapest_moves(W, change, allowed, J_out):
 
 
 @njit(cache=True)
+def cheapest_per_key(key, cost):
+    """The combinations a step keeps where one key tells their transitions apart: of every run
+    of equal ``key`` the cheapest, the lowest index among equally cheap ones (as sorting by the
+    key, then the cost, stably, and taking each run's first); indices ascending."""
+    order = np.argsort(key, kind="mergesort")  # stable: a run's entries in index order
+    m = key.size
+    keep = np.zeros(m, dtype=np.bool_)
+    i = 0
+    while i < m:
+        best = order[i]
+        value = key[best]
+        j = i + 1
+        while j < m and key[order[j]] == value:
+            q = order[j]
+            if cost[q] < cost[best] or (cost[best] != cost[best] and cost[q] == cost[q]):  # NaN last
+                best = q
+            j += 1
+        keep[best] = True
+        i = j
+    return np.nonzero(keep)[0]
+
+
+@njit(cache=True)
 def evaluate_points(J_next, lbx, lbJ, ubx, ubJ, x0, h, gi, next_state, cost, next_discrete, change, out_value,
                     out_arg):
     """Best control at arbitrary points: ``next_state[p, k]`` from point ``p`` of slice ``gi``.
@@ -665,6 +688,7 @@ def _warm_up() -> None:
     falls_until(J[0], 0.0, 2.0, 0.0, 0.0, 0.0, 1.0)
     rises_from(J[0], 0.0, 2.0, 0.0, 0.0, 0.0, 1.0)
     cheapest_moves(J, change, np.ones((1, 1), dtype=np.bool_), np.empty((1, 3)))
+    cheapest_per_key(np.zeros(2), np.zeros(2))
     keys = np.empty(1)
     order_keys(rows, grid, keys)
     prune_dominated(rows, cost, np.zeros(1, dtype=np.int64), 0.0, 2.0, np.empty(1, dtype=np.bool_), np.empty(3),

@@ -11,7 +11,7 @@ from typing import Callable, Mapping
 import numpy as np
 
 from .component import Component, State
-from .dp_kernel import BIG, cheapest_moves
+from .dp_kernel import BIG, cheapest_moves, cheapest_per_key
 from .errors import InputError
 from .table import LookupTable
 
@@ -212,9 +212,7 @@ def prepare_steps(table: LookupTable, cont, disc: DiscreteSpace | None) -> list[
 
     ``cont`` is the continuous state, or a list of them (their inputs are concatenated in
     ``Step.inputs``)."""
-    total = np.zeros(table.feasible.shape)
-    for array in table.costs.values():
-        total += array
+    prices = list(table.costs.values())
     # A twin's copy has its first twin's cost and inputs, at a lower combination index: the
     # merge below would drop it, so it is left out before (a third of a traction step's
     # entries, with a brake's three fractions).
@@ -222,22 +220,39 @@ def prepare_steps(table: LookupTable, cont, disc: DiscreteSpace | None) -> list[
     steps = []
     for t in range(table.steps):
         combos = np.flatnonzero(table.feasible[t] if copies is None else table.feasible[t] & ~copies[t])
-        cost = total[t, combos]
+        cost = np.zeros(combos.size)
+        for array in prices:
+            cost += array[t, combos]
         inputs = _inputs(table, cont, t, combos)
         discrete_inputs = _inputs(table, disc, t, combos)
-        keys = inputs + discrete_inputs
-        if keys and combos.size > 1:
-            # Sort by the keys, then by cost: the first of every run of equal keys is the cheapest.
-            order = np.lexsort([cost, *reversed(keys)])
-            stacked = np.stack([k[order] for k in keys])
-            first = np.ones(order.size, dtype=bool)
-            first[1:] = np.any(stacked[:, 1:] != stacked[:, :-1], axis=0)
-            keep = np.sort(order[first])  # back in combination order: ties resolve the same way
-            combos, cost = combos[keep], cost[keep]
-            inputs = [a[keep] for a in inputs]
-            discrete_inputs = [a[keep] for a in discrete_inputs]
+        if combos.size > 1:
+            keep = _cheapest_of_each_key(inputs + discrete_inputs, cost)
+            if keep is not None:
+                combos, cost = combos[keep], cost[keep]
+                inputs = [a[keep] for a in inputs]
+                discrete_inputs = [a[keep] for a in discrete_inputs]
         steps.append(Step(combos, np.ascontiguousarray(cost), inputs, discrete_inputs))
     return steps
+
+
+def _cheapest_of_each_key(keys: list[np.ndarray], cost: np.ndarray) -> np.ndarray | None:
+    """Of every set of combinations with equal keys, the cheapest, the lowest index among equally
+    cheap ones (indices ascending: ties resolve as in combination order); ``None``: no keys.
+    A key equal throughout the step tells nothing apart and is left out; one key left (a
+    battery's current, its voltage being the step's) takes a stable sort, not a lexsort."""
+    if not keys:
+        return None
+    varying = [k for k in keys if not (k == k[0]).all()]
+    if not varying:
+        return np.array([0 if np.isnan(cost).all() else np.nanargmin(cost)])  # NaN sorts last
+    if len(varying) == 1:
+        return cheapest_per_key(np.ascontiguousarray(varying[0], dtype=float), np.ascontiguousarray(cost))
+    # Sort by the keys, then by cost: the first of every run of equal keys is the cheapest.
+    order = np.lexsort([cost, *reversed(varying)])
+    stacked = np.stack([k[order] for k in varying])
+    first = np.ones(order.size, dtype=bool)
+    first[1:] = np.any(stacked[:, 1:] != stacked[:, :-1], axis=0)
+    return np.sort(order[first])
 
 
 def input_classes(inputs: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:

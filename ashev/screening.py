@@ -181,6 +181,7 @@ def _init_worker() -> None:
     processes' numba threads on two cores)."""
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     os.environ["ASHEV_COMPILE_AHEAD"] = "0"  # no helper process per worker: the pool has the cores
+    _heap_for_arrays()
     if "numba" not in sys.modules:
         os.environ["NUMBA_NUM_THREADS"] = "1"
         return
@@ -197,7 +198,6 @@ def evaluate_on_cluster(task: dict[str, Any]) -> dict[str, Any]:
     processes on 2 cores: 45 s and 194 s with numba's default threads, against 4.6 s with
     ``NUMBA_NUM_THREADS=1`` exported by hand."""
     _init_worker()
-    _heap_for_arrays()
     return evaluate_point(task)
 
 
@@ -205,13 +205,20 @@ _HEAP_SET: list[bool] = []
 
 
 def _heap_for_arrays() -> None:
-    """glibc's heap as a process has it by default, once per worker process. Dask's nanny starts
-    its workers with ``MALLOC_TRIM_THRESHOLD_=65536``, and setting that also stops glibc from
-    raising its mmap threshold as large blocks are freed: every array above 128 kB (a lookup
-    table's block holds some hundred of them) was then mapped and faulted in afresh. This sets
-    the two thresholds where glibc's own adjustment tops out (32 MB, trimming above twice that).
-    The thesis's stage 1 on two loopback workers: 955 evaluations in its first two minutes
-    before, 2,260 after (the local pool: 5,038); one worker's lookup tables 67 -> 27 ms."""
+    """Arrays up to 32 MB from glibc's heap, reused from one evaluation to the next, once per
+    worker process (local or Dask). By default glibc maps each block above its mmap threshold
+    afresh and unmaps it when freed, and raises that threshold only as large blocks are freed;
+    Dask's nanny starts its workers with ``MALLOC_TRIM_THRESHOLD_=65536``, which also stops that
+    raising, so every array above 128 kB (a lookup table's block holds some hundred of them) was
+    mapped and faulted in afresh. This sets the two thresholds where glibc's own adjustment tops
+    out (32 MB, trimming above twice that).
+
+    - The thesis's stage 1 on two loopback Dask workers: 955 evaluations in its first two
+      minutes before, 2,260 after (the local pool: 5,038); one worker's lookup tables 67 -> 27 ms.
+    - A local pool's worker, with glibc's own adjustment, still took 1,500-4,000 page faults per
+      evaluation (some 10 per evaluation with this), and 10 evaluations of the thesis's top
+      designs, fastest of 5-8 runs in one process, took: US06 stage 0.30-0.36 s against
+      0.24-0.28 s with this; PNGV stage 0.73-0.88 against 0.68-0.71 s."""
     if _HEAP_SET or not sys.platform.startswith("linux"):
         return
     _HEAP_SET.append(True)
