@@ -10,7 +10,7 @@ same terminal condition:
   grid of next states of every feasible control at every state, linear interpolation of the
   cost-to-go there, and the minimum over controls.
 
-Timed: backward and forward passes (compilation excluded, reported apart). Printed last:
+Timed: backward and forward passes (compilation excluded, reported apart). Printed:
 
     dp_s=<s> baseline_s=<s> ratio=<baseline/dp> same_optimum=<true|false>
 
@@ -20,15 +20,18 @@ state (every start burns fuel) against the same DP without it, on the car's powe
 
     on_off_state: grid=<n> ... dp_s_without=<s> dp_s_with=<s> ratio=<with/without>
 
-First, when the ashev-supercap plugin is installed, the two-state programme (``ashev.dp_grid``)
-on its example topology ``parallel_supercap`` over UDDS at the stated grid (default 201 x 51):
-
-    two_state: grid=201x51 steps=<n> controls_per_step=<m> dp_s=<s> ns_per_point_control=<ns> ...
-
 Then the fixed-voltage DP again beside one CPU-bound background process (a busy laptop or a
 shared node), against its quiet time in the same run:
 
     contention: dp_s_quiet=<s> dp_s_beside_busy_process=<s> ratio=<busy/quiet> threads=<numba's>
+
+Last, when the ashev-supercap plugin is installed, the two-state programme (``ashev.dp_grid``)
+on its example topology ``parallel_supercap`` over UDDS at the stated grid (default 201 x 51):
+
+    two_state: grid=201x51 steps=<n> controls_per_step=<m> dp_s=<s> ns_per_point_control=<ns> ...
+
+It runs last because its 1.1 GB cost-to-go, once freed, slowed the next table's first reads
+here: run first, it took the SOC-dependent solve's preparation from 0.02 to 0.13-0.16 s.
 
 Every figure line ends with the 1-minute load before it was measured, flagged above 0.3.
 
@@ -121,15 +124,13 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=2001)
     parser.add_argument("--skip-baseline", action="store_true")
-    parser.add_argument("--two-state-grid", default="201x51", help="bat.soc x cap.voltage points")
+    parser.add_argument("--two-state-grid", type=grid_pair, default=(201, 51), help="bat.soc x cap.voltage points")
     parser.add_argument("--skip-two-state", action="store_true")
     parser.add_argument("--skip-on-off", action="store_true")
     parser.add_argument("--skip-contention", action="store_true")
     parser.add_argument("--repeat", type=run_count, default=1,
                         help="time ashev's one-state solves this many times and report the fastest")
     args = parser.parse_args()
-    if not args.skip_two_state:
-        two_state(*(int(v) for v in args.two_state_grid.lower().split("x")))
 
     # The thesis's powersplit (lossless, free starts), so that the figures compare with the
     # thesis's method and with earlier runs; the car's engine on/off state is timed apart below.
@@ -178,6 +179,20 @@ def main() -> None:
         on_off(args.points)
     if not args.skip_contention:
         contention(table, DPOptions(grid={"bat.soc": args.points}, variant="nominal", terminal_weight=weights))
+    if not args.skip_two_state:
+        two_state(*args.two_state_grid)
+
+
+def grid_pair(text: str) -> tuple[int, int]:
+    """``--two-state-grid``: two point counts of at least 2, as ``201x51``; checked before any run."""
+    parts = text.lower().split("x")
+    try:
+        pair = tuple(int(v) for v in parts)
+    except ValueError:
+        pair = ()
+    if len(pair) != 2 or min(pair) < 2:
+        raise argparse.ArgumentTypeError(f"{text!r} is not two point counts of at least 2, as 201x51")
+    return pair
 
 
 def run_count(text: str) -> int:

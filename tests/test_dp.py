@@ -596,3 +596,52 @@ def test_a_transition_given_as_shifts_gives_the_tables_optimum(monkeypatch):
     assert shifted.cost_to_go == pytest.approx(tabled.cost_to_go, rel=1e-12)
     assert shifted.cost == pytest.approx(tabled.cost, rel=1e-12)
     np.testing.assert_array_equal(shifted.combos, tabled.combos)
+
+
+def test_a_steps_discrete_moves_are_found_once_per_class_of_inputs():
+    # A gear and an engine's on/off take a few values among a step's controls: their next
+    # states and the factorisation, found once per class of equal discrete inputs, equal those
+    # found per control; so do the steps' merged controls (a stable sort where one key varies).
+    from ashev.dp import all_state_specs
+    from ashev.dp_problem import discrete_step, factorise, next_discrete, prepare_steps
+
+    rng = np.random.default_rng(21)
+    storage, engine, gear = Storage(), Engine(), PricedGear()
+    table, combos = make_table([storage, engine, gear], rng, 6, {
+        ("s.x", "s.u"): [-3, -2, -1, 0, 1, 2, 3], ("e.on", "e.chosen"): [0, 1], ("g.gear", "g.choice"): [0, 1, 2]},
+        infeasible=0.1)
+    conts, disc = all_state_specs(table, DPOptions(grid={"s.x": 11}))
+    classed = 0
+    for step in prepare_steps(table, conts[0], disc):
+        nd, split = discrete_step(disc, table.dt_s, step)
+        expected = next_discrete(disc, table.dt_s, step)
+        np.testing.assert_array_equal(nd, expected)
+        assert nd.flags.c_contiguous  # the kernels' one array type
+        whole = factorise(expected)
+        assert whole is not None and split is not None
+        np.testing.assert_array_equal(split[0], whole[0])
+        np.testing.assert_array_equal(split[1], whole[1])
+        classed += step.combos.size > 16
+    assert classed >= 3
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_merging_a_steps_combinations_keeps_the_cheapest_of_each_key(seed):
+    # The merge that leaves one combination per distinct set of state inputs: with one key
+    # varying (a stable sort), none, or several (a lexsort), against sorting by every key and
+    # then the cost: the same combinations, NaN costs last, -0.0 equal to 0.0.
+    from ashev.dp_problem import _cheapest_of_each_key
+
+    rng = np.random.default_rng(seed)
+    for _ in range(2000):
+        m = int(rng.integers(2, 30))
+        keys = []
+        for kind in rng.integers(0, 4, int(rng.integers(1, 4))):
+            keys.append([np.full(m, rng.choice([1.5, -0.0, 0.0])), rng.integers(0, 4, m).astype(float),
+                         rng.choice([0.0, -0.0, 1.0, np.nan], m), rng.random(m)][kind])
+        cost = rng.choice([0.0, 1.0, 2.0, np.nan, 0.5], m)
+        order = np.lexsort([cost, *reversed(keys)])
+        stacked = np.stack([k[order] for k in keys])
+        first = np.ones(m, dtype=bool)
+        first[1:] = np.any(stacked[:, 1:] != stacked[:, :-1], axis=0)
+        np.testing.assert_array_equal(_cheapest_of_each_key(keys, cost), np.sort(order[first]))
