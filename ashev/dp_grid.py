@@ -150,6 +150,28 @@ def _gathered_row(low, high, cells, weights, w0, ck, out, n1):
 
 
 @njit(cache=True, inline="always")
+def _offset_runs(cells, n1, runs):
+    """The runs of a row of second-state cells that are their points' indices plus one offset:
+    ``runs[0, r]``, ``runs[1, r]`` their first and end points, ``runs[2, r]`` the offset; points
+    off the grid (cell -1) are in none. Returns how many runs."""
+    count = 0
+    i1 = 0
+    while i1 < n1:
+        if cells[i1] < 0:
+            i1 += 1
+            continue
+        o = cells[i1] - i1
+        runs[0, count] = i1
+        i1 += 1
+        while i1 < n1 and cells[i1] >= 0 and cells[i1] - i1 == o:
+            i1 += 1
+        runs[1, count] = i1
+        runs[2, count] = o
+        count += 1
+    return count
+
+
+@njit(cache=True, inline="always")
 def _control_rows(J, index_t, weight_t, k, ck, n1, r_start, r_stop, best, runs):
     """Control ``k`` (cost ``ck``, to the cost-to-go ``J``) into ``best``, the running minimum
     over the first state's rows ``[r_start, r_stop)``: the body of the two-state kernels.
@@ -165,20 +187,7 @@ def _control_rows(J, index_t, weight_t, k, ck, n1, r_start, r_stop, best, runs):
     """
     cells = index_t[1, k]
     weights = weight_t[1, k]
-    count = 0
-    i1 = 0
-    while i1 < n1:  # points off the grid are in no run: their minimum stays as it is
-        if cells[i1] < 0:
-            i1 += 1
-            continue
-        o = cells[i1] - i1
-        runs[0, count] = i1
-        i1 += 1
-        while i1 < n1 and cells[i1] >= 0 and cells[i1] - i1 == o:
-            i1 += 1
-        runs[1, count] = i1
-        runs[2, count] = o
-        count += 1
+    count = _offset_runs(cells, n1, runs)  # a point off the grid is in no run: its minimum stays
     if count == 0:
         return
     for i0 in range(r_start, r_stop):
@@ -254,20 +263,7 @@ def _columns(J, cells, weights, n1, j_start, j_stop, F, runs):
     second state's cells and weights of one class of controls (BIG where a used corner is
     infeasible or the state leaves its grid), as :func:`_control_rows` walks them: by runs of
     one offset, or gathered where there are many."""
-    count = 0
-    i1 = 0
-    while i1 < n1:
-        if cells[i1] < 0:
-            i1 += 1
-            continue
-        o = cells[i1] - i1
-        runs[0, count] = i1
-        i1 += 1
-        while i1 < n1 and cells[i1] >= 0 and cells[i1] - i1 == o:
-            i1 += 1
-        runs[1, count] = i1
-        runs[2, count] = o
-        count += 1
+    count = _offset_runs(cells, n1, runs)
     for j0 in range(j_start, j_stop):
         row = J[j0 * n1:(j0 + 1) * n1]
         out = F[j0 * n1:(j0 + 1) * n1]
@@ -313,7 +309,7 @@ def _falls_until(F, n1, j_start, j_stop):
 
 @njit(cache=True)
 def factorised_columns_2d(J_next, index0, weight0, n, cells1, weights1, cost, controls, starts, targets, classes,
-                          change, allowed, J_out, r_start, r_stop):
+                          change, allowed, J_out, r_start, r_stop, W, F):
     """A factorised two-state step (:func:`ashev.dp_problem.factorise`) over the first state's
     rows ``[r_start, r_stop)`` where controls share their second state's transition (a
     capacitor's few powers beside a battery's many): ``cells1``/``weights1`` are each class's
@@ -328,13 +324,15 @@ def factorised_columns_2d(J_next, index0, weight0, n, cells1, weights1, cost, co
     interpolation between two rows of ``F``, contiguous, with no gather and no per-point
     weight. That is the bilinear value (the same corners, added in another order). A used
     corner that is infeasible is BIG in ``F``, and a weight in use is at least ``SNAP``, so
-    such a value is at least ``SNAP * BIG``, above ``LIMIT``, and made BIG at the end."""
+    such a value is at least ``SNAP * BIG``, above ``LIMIT``, and made BIG at the end.
+
+    ``W`` (discrete states x at least the rows' points) and ``F`` (the grid's points) are
+    scratch, kept by the caller from step to step: memory allocated afresh at every step
+    cost a page fault per 4 KiB."""
     n0, n1 = n[0], n[1]
     size = (r_stop - r_start) * n1
     G = J_out.shape[0]
-    W = np.full((G, size), BIG)
     reached = np.zeros(G, dtype=np.bool_)
-    F = np.empty(n0 * n1)
     runs = np.empty((3, n1), dtype=np.int64)
     highest = np.empty(r_stop - r_start)  # per row, the highest landing of the cheaper controls where F falls
     for group in range(targets.size):
@@ -350,8 +348,10 @@ def factorised_columns_2d(J_next, index0, weight0, n, cells1, weights1, cost, co
         if hi < 0:
             continue
         g2 = targets[group]
-        reached[g2] = True
         best = W[g2]
+        if not reached[g2]:
+            best[:size] = BIG
+            reached[g2] = True
         b = classes[group]
         _columns(J_next[g2], cells1[b], weights1[b], n1, lo, hi + 2, F, runs)
         top = _falls_until(F, n1, lo, hi + 2)
@@ -396,12 +396,13 @@ def factorised_columns_2d(J_next, index0, weight0, n, cells1, weights1, cost, co
 
 @njit(cache=True, parallel=True)
 def factorised_columns_2d_parallel(J_next, index0, weight0, n, cells1, weights1, cost, controls, starts, targets,
-                                   classes, change, allowed, J_out, chunks):
-    """:func:`factorised_columns_2d` over ``chunks`` blocks of the first state's rows on numba's threads."""
+                                   classes, change, allowed, J_out, chunks, W, F):
+    """:func:`factorised_columns_2d` over ``chunks`` blocks of the first state's rows on numba's
+    threads, block ``c`` with the scratch ``W[c]`` and ``F[c]``."""
     rows = n[0]
     for c in prange(chunks):
         factorised_columns_2d(J_next, index0, weight0, n, cells1, weights1, cost, controls, starts, targets, classes,
-                              change, allowed, J_out, c * rows // chunks, (c + 1) * rows // chunks)
+                              change, allowed, J_out, c * rows // chunks, (c + 1) * rows // chunks, W[c], F[c])
 
 
 @njit(cache=True, parallel=True)
@@ -560,7 +561,9 @@ class GridProblem:
         the two-state kernels read them. Where controls with equal inputs to the state
         (:func:`input_classes`) are at most half of them, the transition is computed once per
         class: then the rows are the classes', with the class of each control and the first
-        control of each class; else that is ``None``."""
+        control of each class; else that is ``None``. The rows are views of buffers kept for
+        the whole backward pass: mapped afresh at each step, they cost a page fault per 4 KiB
+        (the two-state benchmark's cells took 0.52-0.90 s so, 0.34-0.45 s in reused memory)."""
         spec, m, n = self.conts[d], step.combos.size, int(self.n[d])
         inputs = step.inputs[self.input_slices[d]]
         shared = None
@@ -571,8 +574,13 @@ class GridProblem:
         value = np.asarray(spec.transition(self.grids[d][:, None], self.dt, *args), dtype=float)
         # by control; a transition that returns its table by control (the transpose of (points, m)) is not copied
         value = np.ascontiguousarray(np.broadcast_to(value, (n, first.size if shared else m)).T)
-        index = np.empty(value.shape, dtype=np.int64)
-        weight = np.empty(value.shape)
+        rows = value.shape[0]
+        buffers = self.__dict__.setdefault("_cell_buffers", {})
+        index, weight = buffers.get(d, (np.empty((0, n), dtype=np.int64), None))
+        if index.shape[0] < rows:  # the steps' most controls, once
+            most = max(rows, max((s.combos.size for s in self.steps), default=rows))
+            index, weight = buffers[d] = np.empty((most, n), dtype=np.int64), np.empty((most, n))
+        index, weight = index[:rows], weight[:rows]
         cells_by_row(value, self.x0[d], self.h[d], n, index, weight)
         return index, weight, shared
 
@@ -717,11 +725,26 @@ class GridProblem:
         starts = np.append(np.flatnonzero(new), controls.size).astype(np.int64)
         args = (J_next, index0, weight0, self.n, cells1, weights1, cost, controls, starts, to[new], of[new],
                 self.change, allowed, J_out)
-        if chunks > 1 and J_out.shape[1] * controls.size >= PARALLEL_STEP_WORK:
-            factorised_columns_2d_parallel(*args, min(chunks, int(self.n[0])))
+        parallel = chunks > 1 and J_out.shape[1] * controls.size >= PARALLEL_STEP_WORK
+        blocks = min(chunks, int(self.n[0])) if parallel else 1
+        W, F = self._column_scratch(blocks, J_out.shape[0])
+        if blocks > 1:
+            factorised_columns_2d_parallel(*args, blocks, W, F)
         else:
-            factorised_columns_2d(*args, 0, int(self.n[0]))
+            factorised_columns_2d(*args, 0, int(self.n[0]), W[0], F[0])
         return True
+
+    def _column_scratch(self, blocks: int, G: int) -> tuple[np.ndarray, np.ndarray]:
+        """The column kernel's scratch for ``blocks`` row blocks (see :func:`factorised_columns_2d`),
+        kept from step to step."""
+        n0, n1 = int(self.n[0]), int(self.n[1])
+        rows = -(-n0 // blocks)  # a block's most rows
+        known = self.__dict__.get("_columns_scratch")
+        have = known[0].shape if known is not None else (0, 0, 0)
+        if have[0] < blocks or have[1] < G or have[2] < rows * n1:
+            shape = (max(have[0], blocks), max(have[1], G), max(have[2], rows * n1))
+            known = self.__dict__["_columns_scratch"] = (np.empty(shape), np.empty((shape[0], n0 * n1)))
+        return known
 
     def _value_at(self, J0, x: np.ndarray, g: int) -> float:
         """Interpolated cost-to-go of the state vector ``x`` in discrete state ``g``."""
