@@ -27,6 +27,7 @@ import numba
 from numba import njit, prange
 
 from . import dp_kernel
+from .dp_kernel import moves_into
 from .dp_problem import (DiscreteSpace, DPOptions, DPSolution, StateSpec, Step, change_matrix, discrete_step,
                          factorised_backward, input_classes, next_discrete, prepare_steps)
 from .errors import InputError
@@ -377,21 +378,7 @@ def factorised_columns_2d(J_next, index0, weight0, n, cells1, weights1, cost, co
                     v = ck + a * f0[i1] + w0 * f1[i1]
                     o = out[i1]
                     out[i1] = v if v < o else o
-    for g in range(G):
-        out = J_out[g, r_start * n1:r_stop * n1]
-        out[:] = BIG
-        for g2 in range(G):
-            if not (allowed[g, g2] and reached[g2]):
-                continue
-            c = change[g, g2]
-            row = W[g2]
-            for q in range(size):
-                v = c + row[q]
-                o = out[q]
-                out[q] = v if v < o else o
-        for q in range(size):
-            v = out[q]
-            out[q] = v if v < LIMIT else BIG
+    moves_into(W, change, allowed, reached, J_out, r_start * n1, size)
 
 
 @njit(cache=True, parallel=True)

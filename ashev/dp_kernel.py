@@ -602,20 +602,27 @@ def backward_step_parallel(J_next, lbx, lbJ, ubx, ubJ, x0, h, grid, next_state, 
 def cheapest_moves(W, change, allowed, J_out):
     """``J_out[g] = min over g2 allowed from g of change[g, g2] + W[g2]`` (BIG where infeasible):
     the last part of a factorised backward step (``ashev.dp_problem.factorised_backward``)."""
-    G, n = J_out.shape
-    for g in range(G):
-        out = J_out[g]
+    moves_into(W, change, allowed, np.ones(W.shape[0], dtype=np.bool_), J_out, 0, J_out.shape[1])
+
+
+@njit(cache=True, inline="always")
+def moves_into(W, change, allowed, reached, J_out, start, size):
+    """:func:`cheapest_moves` into the points ``[start, start + size)`` of ``J_out`` from
+    ``W[:, :size]``, over the next states ``reached`` only (the others' rows of ``W`` unset):
+    the two-state column kernel's rows, while they are in the cache."""
+    for g in range(J_out.shape[0]):
+        out = J_out[g, start:start + size]
         out[:] = BIG
-        for g2 in range(W.shape[0]):
-            if not allowed[g, g2]:
+        for g2 in range(reached.size):
+            if not (allowed[g, g2] and reached[g2]):
                 continue
             c = change[g, g2]
             row = W[g2]
-            for i in range(n):  # indexed from 0, no branch: it vectorises
+            for i in range(size):  # indexed from 0, no branch: it vectorises
                 v = c + row[i]
                 b = out[i]
                 out[i] = v if v < b else b
-        for i in range(n):
+        for i in range(size):
             v = out[i]
             out[i] = v if v < LIMIT else BIG
 

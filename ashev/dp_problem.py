@@ -238,21 +238,16 @@ def prepare_steps(table: LookupTable, cont, disc: DiscreteSpace | None) -> list[
 def _cheapest_of_each_key(keys: list[np.ndarray], cost: np.ndarray) -> np.ndarray | None:
     """Of every set of combinations with equal keys, the cheapest, the lowest index among equally
     cheap ones (indices ascending: ties resolve as in combination order); ``None``: no keys.
-    A key equal throughout the step tells nothing apart and is left out; one key left (a
-    battery's current, its voltage being the step's) takes a stable sort, not a lexsort."""
+    A key equal throughout the step tells nothing apart and is left out; what is left (a
+    battery's current, its voltage being the step's) takes one stable sort."""
     if not keys:
         return None
     varying = [k for k in keys if not (k == k[0]).all()]
     if not varying:
         return np.array([0 if np.isnan(cost).all() else np.nanargmin(cost)])  # NaN sorts last
-    if len(varying) == 1:
-        return cheapest_per_key(np.ascontiguousarray(varying[0], dtype=float), np.ascontiguousarray(cost))
-    # Sort by the keys, then by cost: the first of every run of equal keys is the cheapest.
-    order = np.lexsort([cost, *reversed(varying)])
-    stacked = np.stack([k[order] for k in varying])
-    first = np.ones(order.size, dtype=bool)
-    first[1:] = np.any(stacked[:, 1:] != stacked[:, :-1], axis=0)
-    return np.sort(order[first])
+    # Several keys: one class per distinct set of them (input_classes) is the one key.
+    key = varying[0] if len(varying) == 1 else input_classes(varying)[0]
+    return cheapest_per_key(np.ascontiguousarray(key, dtype=float), np.ascontiguousarray(cost))
 
 
 def input_classes(inputs: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
