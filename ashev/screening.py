@@ -205,20 +205,26 @@ _HEAP_SET: list[bool] = []
 
 
 def _heap_for_arrays() -> None:
-    """Arrays up to 32 MB from glibc's heap, reused from one evaluation to the next, once per
-    worker process (local or Dask). By default glibc maps each block above its mmap threshold
-    afresh and unmaps it when freed, and raises that threshold only as large blocks are freed;
-    Dask's nanny starts its workers with ``MALLOC_TRIM_THRESHOLD_=65536``, which also stops that
-    raising, so every array above 128 kB (a lookup table's block holds some hundred of them) was
-    mapped and faulted in afresh. This sets the two thresholds where glibc's own adjustment tops
-    out (32 MB, trimming above twice that).
+    """Every array from glibc's heap, reused from one evaluation to the next, once per worker
+    process (local or Dask). By default glibc maps each block above its mmap threshold afresh
+    and unmaps it when freed, and raises that threshold only as large blocks are freed (to 32 MB
+    at most); Dask's nanny starts its workers with ``MALLOC_TRIM_THRESHOLD_=65536``, which also
+    stops that raising, so every array above 128 kB (a lookup table's block holds some hundred of
+    them) was mapped and faulted in afresh. This takes no block by mmap (``M_MMAP_MAX`` 0: a
+    PNGV + HWFET table of 10,710 combinations holds arrays of 74 MB) and gives the heap back to
+    the system only where 1 GB lies free at its top.
 
     - The thesis's stage 1 on two loopback Dask workers: 955 evaluations in its first two
       minutes before, 2,260 after (the local pool: 5,038); one worker's lookup tables 67 -> 27 ms.
     - A local pool's worker, with glibc's own adjustment, still took 1,500-4,000 page faults per
-      evaluation (some 10 per evaluation with this), and 10 evaluations of the thesis's top
-      designs, fastest of 5-8 runs in one process, took: US06 stage 0.30-0.36 s against
-      0.24-0.28 s with this; PNGV stage 0.73-0.88 against 0.68-0.71 s."""
+      evaluation (some 10 per evaluation with a 32 MB threshold), and 10 evaluations of the
+      thesis's top designs, fastest of 5-8 runs in one process, took: US06 stage 0.30-0.36 s
+      against 0.24-0.28 s with that; PNGV stage 0.73-0.88 against 0.68-0.71 s.
+    - With the 32 MB threshold, a PNGV + HWFET evaluation still took 3,200-5,700 page faults
+      (huge pages, numpy asks for them above 4 MB) and 130,000 in small pages: 530 MB of fresh
+      memory. With no mmap, 1-24 (A/B in one pool worker, two runs each of five top
+      designs: tables of 10,710 combinations 0.54-0.86 s against 0.64-1.33 s, of 3,570
+      0.16-0.20 against 0.20-0.24 s)."""
     if _HEAP_SET or not sys.platform.startswith("linux"):
         return
     _HEAP_SET.append(True)
@@ -226,8 +232,8 @@ def _heap_for_arrays() -> None:
 
     try:
         libc = ctypes.CDLL("libc.so.6")
-        libc.mallopt(-3, 32 * 1024 * 1024)  # M_MMAP_THRESHOLD
-        libc.mallopt(-1, 64 * 1024 * 1024)  # M_TRIM_THRESHOLD
+        libc.mallopt(-4, 0)  # M_MMAP_MAX: no block by mmap (glibc falls back to it where the heap cannot grow)
+        libc.mallopt(-1, 1024 * 1024 * 1024)  # M_TRIM_THRESHOLD
     except (OSError, AttributeError):  # not glibc: its defaults stand
         pass
 

@@ -560,6 +560,9 @@ class FeasibilityHint:
     how much is evaluated to reach it."""
 
     PER_STEP = 4  # witnesses kept per step, spread over its feasible combinations
+    # Steps ranked at once: a whole table's ranks in int64 were 74 MB for 870 steps x 10,710
+    # combinations, 49-188 ms per table against 23-31 ms in blocks.
+    ROWS_AT_ONCE = 64
 
     def __init__(self) -> None:
         self.witnesses: np.ndarray | None = None  # (steps, PER_STEP) combination indices, -1: none
@@ -571,13 +574,15 @@ class FeasibilityHint:
             rows = np.arange(feasible.shape[0])
         elif self.witnesses is None:
             return
-        count = feasible.sum(axis=1)
-        rank = np.cumsum(feasible, axis=1) - 1  # the rank of each feasible entry in its row
-        for k in range(self.PER_STEP):  # the k-th witness: the feasible entry of rank k/(K-1) of the row's
-            want = (count - 1) * k // max(self.PER_STEP - 1, 1)
-            hit = feasible & (rank == want[:, None])
-            column = np.where(count > 0, hit.argmax(axis=1), -1)
-            self.witnesses[rows, k] = column
+        per_step = self.PER_STEP
+        for lo in range(0, feasible.shape[0], self.ROWS_AT_ONCE):
+            part = feasible[lo:lo + self.ROWS_AT_ONCE]
+            count = part.sum(axis=1)
+            seen = np.cumsum(part, axis=1, dtype=np.int32)  # feasible entries up to each one in its row
+            for k in range(per_step):  # the k-th witness: the feasible entry of rank k/(K-1) of the row's
+                want = (count - 1) * k // max(per_step - 1, 1) + 1
+                column = (seen >= want[:, None]).argmax(axis=1)  # where the count first reaches it: that entry
+                self.witnesses[rows[lo:lo + self.ROWS_AT_ONCE], k] = np.where(count > 0, column, -1)
 
     def usable(self, steps: int) -> bool:
         return self.witnesses is not None and self.witnesses.shape[0] == steps

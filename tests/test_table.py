@@ -259,6 +259,44 @@ def test_a_feasibility_hint_finds_the_same_missed_steps_and_scores():
     assert early >= 2  # the hint decided some designs without their whole table
 
 
+@pytest.mark.parametrize("rows_at_once", [1, 3, 64])
+def test_a_hints_witnesses_are_spread_over_each_steps_feasible_combinations(monkeypatch, rows_at_once):
+    """The k-th of a step's K witnesses is its feasible combination of rank (n - 1) k // (K - 1)
+    among its n (the first, the last and some between), -1 where none is feasible, whatever
+    the steps ranked at once; learning some steps leaves the others' witnesses."""
+    from ashev.table import FeasibilityHint
+
+    monkeypatch.setattr(FeasibilityHint, "ROWS_AT_ONCE", rows_at_once)
+    rng = np.random.default_rng(rows_at_once)
+    feasible = rng.random((11, 9)) < 0.5
+    feasible[2] = False
+    feasible[4] = False
+    feasible[4, 6] = True
+    feasible[5] = False
+    feasible[5, [0, 8]] = True
+    per_step = FeasibilityHint.PER_STEP
+
+    def expected(matrix):
+        out = np.full((matrix.shape[0], per_step), -1)
+        for row, values in enumerate(matrix):
+            columns = np.flatnonzero(values)
+            if columns.size:
+                out[row] = columns[(columns.size - 1) * np.arange(per_step) // (per_step - 1)]
+        return out
+
+    hint = FeasibilityHint()
+    hint.learn(feasible)
+    assert hint.witnesses.tolist() == expected(feasible).tolist()
+    assert hint.witnesses[4].tolist() == [6] * per_step and hint.witnesses[2].tolist() == [-1] * per_step
+    assert hint.witnesses[5, [0, -1]].tolist() == [0, 8]
+    again = rng.random((4, 9)) < 0.5
+    steps = np.array([1, 3, 7, 10])
+    hint.learn(again, steps)
+    want = expected(feasible)
+    want[steps] = expected(again)
+    assert hint.witnesses.tolist() == want.tolist()
+
+
 def test_a_stale_or_foreign_hint_changes_nothing():
     """Witnesses that are all infeasible, or from a table of another width, still give the
     exact missed steps (every step evaluated) or defer to the whole table."""
