@@ -80,3 +80,26 @@ def test_two_screens_on_one_store_evaluate_each_design_once(tmp_path):
     assert store.connection.execute("SELECT COUNT(*) FROM claims").fetchone()[0] == 0
     rows = {(r["stage"], r["genome"]): r["score"] for r in store.stage_rows()}
     assert rows  # both wrote the same stage results
+
+
+def test_a_screens_store_logs_ahead_and_is_one_file_once_closed(tmp_path):
+    """A store opened to write commits to a write-ahead log (no sync per commit); what it
+    committed is read by another process while it is open, and once it closes the store is
+    its one file again, with every result; a reader (``create=False``) leaves the mode alone."""
+    db = tmp_path / "store.db"
+    store = Store(db)
+    assert store.connection.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
+    store.claim("k1")
+    store.put("k1", "plan", "stage", "0101", {"ice": 1.0}, "cycle", RESULT)
+    code = f"from ashev.store import Store; print(Store({str(db)!r}, create=False).get('k1')['score'])"
+    assert subprocess.run([sys.executable, "-c", code], capture_output=True, text=True).stdout.strip() == "1.0"
+    store.close()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["store.db"]
+    plain = tmp_path / "plain.db"
+    connection = sqlite3.connect(plain)
+    connection.executescript(SCHEMA)
+    connection.close()
+    reader = Store(plain, create=False)
+    assert reader.connection.execute("PRAGMA journal_mode").fetchone()[0] == "delete"
+    reader.close()
+    assert Store(db, create=False).get("k1")["score"] == 1.0
