@@ -394,14 +394,37 @@ class _ColumnTwins:
         """Per column: whether it is not the first of its twins."""
         return self.twin != np.arange(self.twin.size)
 
-    def rows(self, values: Mapping[str, np.ndarray]) -> np.ndarray:
-        """The block's steps at which every column's step-dependent values are its twin's."""
+    def steps(self, control_values: Mapping[str, np.ndarray], rows_at_once: int = 64) -> np.ndarray:
+        """The steps at which every column's step-dependent values are its twin's, found once
+        for the whole table: a step whose values are all equal (a traction step's brake
+        torques, all zero) is one at a glance, and only the others are compared column by
+        column, ``rows_at_once`` steps at a time."""
         same = None
+        copies = np.flatnonzero(self.copy)
         for name in self.varying:
-            bits = np.ascontiguousarray(values[name]).view(np.int64)
-            equal = (bits == bits[:, self.twin]).all(axis=1)
+            bits = np.ascontiguousarray(control_values[name]).view(np.int64)
+            equal = np.empty(bits.shape[0], dtype=bool)
+            for lo in range(0, bits.shape[0], rows_at_once):
+                part = bits[lo:lo + rows_at_once]
+                flat = (part == part[:, :1]).all(axis=1)
+                rest = np.flatnonzero(~flat)
+                if rest.size:
+                    others = part[rest]
+                    flat[rest] = (others[:, copies] == others[:, self.twin[copies]]).all(axis=1)
+                equal[lo:lo + rows_at_once] = flat
             same = equal if same is None else same & equal
         return same
+
+    def runs(self, twinned: np.ndarray, width: int) -> list[tuple[int, int, bool]]:
+        """``(first step, end, twinned)`` of blocks of consecutive steps alike, each of about
+        ``BLOCK_ENTRIES`` entries of the columns it evaluates (a twinned step's first columns
+        only)."""
+        edges = np.concatenate(([0], np.flatnonzero(twinned[1:] != twinned[:-1]) + 1, [twinned.size]))
+        blocks = []
+        for lo, hi in zip(edges[:-1].tolist(), edges[1:].tolist()):
+            step = max(1, BLOCK_ENTRIES // (self.first.size if twinned[lo] else width))
+            blocks += [(a, min(hi, a + step), bool(twinned[lo])) for a in range(lo, hi, step)]
+        return blocks
 
 
 @dataclass
@@ -422,7 +445,14 @@ class _Setup:
     def steps(self) -> int:
         return len(next(iter(self.exogenous.values())))
 
-    def values(self, rows, columns=None) -> dict[str, np.ndarray]:
+    def values(self, rows, columns=None, *, block: bool = False) -> dict[str, np.ndarray]:
+        """Driver values of the steps ``rows`` x every combination, of the entries ``(rows[k],
+        columns[k])``, or (``block``) of the steps ``rows`` x the combinations ``columns``."""
+        if block:
+            values = {name: array[rows, None] for name, array in self.exogenous.items()}
+            for name, array in self.control_values.items():
+                values[name] = array[:, columns] if array.shape[0] == 1 else array[rows][:, columns]
+            return values
         return driver_values(self.exogenous, self.control_values, rows, columns)
 
 
@@ -502,34 +532,31 @@ def _build(model: Model, cycle: Any, setup: _Setup, hint: FeasibilityHint | None
         for c, state in states
     }
     failures = {c.dotted(limit.name): 0 for c, limit in limits}
-    block = max(1, BLOCK_ENTRIES // max(n_comb, 1))
     twins = _ColumnTwins.of(control_values)
     copies = None if twins is None else np.zeros((steps, n_comb), dtype=bool)
-    for lo in range(0, steps, block):
-        hi = min(steps, lo + block)
-        values = setup.values(slice(lo, hi))
+    if twins is None:
+        block = max(1, BLOCK_ENTRIES // max(n_comb, 1))
+        runs = [(lo, min(steps, lo + block), False) for lo in range(0, steps, block)]
+    else:
+        runs = twins.runs(twins.steps(control_values), n_comb)
+    for lo, hi, twinned in runs:
         # What the table keeps of the block: (its rows, the variable, a factor).
         kept = [(costs[c.dotted(cost.name)][lo:hi], c.dotted(cost.rate), cycle.dt_s) for c, cost in costs_spec]
         kept += [(state_inputs[c.dotted(state.name)][c.dotted(i)][lo:hi], c.dotted(i), None)
                  for c, state in states for i in state.inputs]
         with np.errstate(all="ignore"):
-            twinned = twins.rows(values) if twins is not None else None
-            if twinned is None or not twinned.any():
-                feasible[lo:hi] = _reduce_block(model, values, setup.solved, limits, kept, failures)
+            if not twinned:
+                feasible[lo:hi] = _reduce_block(model, setup.values(slice(lo, hi)), setup.solved, limits, kept,
+                                                failures)
                 continue
-            copies[lo + np.flatnonzero(twinned)] = twins.copy
-            for rows, columns in ((np.flatnonzero(twinned), twins.first), (np.flatnonzero(~twinned), None)):
-                if rows.size == 0:
-                    continue
-                width = n_comb if columns is None else columns.size
-                part = [(np.empty((rows.size, width)), name, factor) for _, name, factor in kept]
-                taken = Block(rows, columns)
-                ok = _reduce_block(model, {name: taken.take(array, (hi - lo, n_comb)) for name, array in values.items()},
-                                   setup.solved, limits, part, failures, None if columns is None else twins.weights)
-                spread = slice(None) if columns is None else twins.position  # each column from its twin's
-                feasible[lo + rows] = np.broadcast_to(ok, (rows.size, width))[:, spread]
-                for (target, _, _), (values_part, _, _) in zip(kept, part):
-                    target[rows] = values_part[:, spread]
+            # Each set of twins evaluated at its first column, and every column given its twin's entry.
+            copies[lo:hi] = twins.copy
+            values = setup.values(slice(lo, hi), twins.first, block=True)
+            part = [(np.empty((hi - lo, twins.first.size)), name, factor) for _, name, factor in kept]
+            ok = _reduce_block(model, values, setup.solved, limits, part, failures, twins.weights)
+            np.take(np.broadcast_to(ok, (hi - lo, twins.first.size)), twins.position, axis=1, out=feasible[lo:hi])
+            for (target, _, _), (values_part, _, _) in zip(kept, part):
+                np.take(values_part, twins.position, axis=1, out=target)
     if hint is not None:
         hint.learn(feasible)
 

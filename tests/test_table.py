@@ -402,14 +402,15 @@ def test_a_step_evaluates_twin_columns_once_and_gives_the_same_table(monkeypatch
 
     model, cycle = ashev.assemble(ashev.load_topology(name)), load_cycle("us06_segment")
     twinned = []
-    rows = table_module._ColumnTwins.rows
+    steps = table_module._ColumnTwins.steps
 
-    def recording(self, values):
-        found = rows(self, values)
+    def recording(self, values, rows_at_once=64):
+        found = steps(self, values, rows_at_once=5)  # blocks of steps that end inside the cycle's phases
+        assert np.array_equal(found, steps(self, values, rows_at_once=1000))
         twinned.append((int(found.sum()), found.size))
         return found
 
-    monkeypatch.setattr(table_module._ColumnTwins, "rows", recording)
+    monkeypatch.setattr(table_module._ColumnTwins, "steps", recording)
     with_twins = build_table(model, cycle)
     assert 0 < sum(k for k, _ in twinned) < sum(n for _, n in twinned)  # traction steps, and braking ones
     monkeypatch.setattr(table_module._ColumnTwins, "of", classmethod(lambda cls, values: None))
@@ -430,7 +431,7 @@ def test_a_step_evaluates_twin_columns_once_and_gives_the_same_table(monkeypatch
             assert np.array_equal(a, b)
 
 
-def test_twin_columns_share_every_value_to_the_bit():
+def test_twin_columns_share_every_value_to_the_bit(monkeypatch):
     from ashev.table import _ColumnTwins
 
     fixed = np.array([[1.0, 1.0, 2.0, 0.0, -0.0, 1.0]])
@@ -439,6 +440,16 @@ def test_twin_columns_share_every_value_to_the_bit():
     twins = _ColumnTwins.of({"a": fixed, "b": varying})
     assert list(twins.first) == [0, 2, 3, 4]  # 0.0 and -0.0 are not twins
     assert list(twins.position) == [0, 0, 1, 2, 3, 0] and list(twins.weights) == [3, 1, 1, 1]
-    assert list(twins.rows({"a": fixed, "b": varying})) == [True, False, True, True]
+    varying[2] = [7.0, 7.0, 1.0, 2.0, 3.0, 7.0]  # not all equal, but each column as its twin
+    varying[3, 5] = -0.0  # -0.0 is not its twin's 0.0
+    for rows_at_once in (1, 3, 64):
+        assert list(twins.steps({"a": fixed, "b": varying}, rows_at_once)) == [True, False, True, False]
+    # Blocks of steps alike, of about BLOCK_ENTRIES entries of the columns each evaluates.
+    import ashev.table as table_module
+
+    flags = np.array([True] * 5 + [False] * 3 + [True])
+    monkeypatch.setattr(table_module, "BLOCK_ENTRIES", 8)  # two twinned steps (4 first columns) or one of 6
+    assert twins.runs(flags, 6) == [(0, 2, True), (2, 4, True), (4, 5, True), (5, 6, False), (6, 7, False),
+                                    (7, 8, False), (8, 9, True)]
     assert _ColumnTwins.of({"a": fixed}) is None  # nothing depends on the step
     assert _ColumnTwins.of({"a": np.array([[1.0, 2.0]]), "b": np.zeros((3, 2))}) is None  # no twins
