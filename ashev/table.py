@@ -333,7 +333,8 @@ def _reduce_block(model: Model, values, solved, limits, kept, failures, weights=
         for component, limit in limits:
             passed = np.asarray(limit.margin(*(part[component.dotted(i)] for i in limit.inputs))) >= 0
             failed = ok & ~passed
-            failures[component.dotted(limit.name)] += int(failed.sum() if weight is None else (failed * weight).sum())
+            failures[component.dotted(limit.name)] += int(np.count_nonzero(failed) if weight is None
+                                                            else (failed * weight).sum())
             ok = ok & passed
         if entries is None:  # no modes: one group of the block's shape
             for (rows, name, factor) in kept:

@@ -416,6 +416,8 @@ def test_a_step_evaluates_twin_columns_once_and_gives_the_same_table(monkeypatch
     monkeypatch.setattr(table_module._ColumnTwins, "of", classmethod(lambda cls, values: None))
     every_column = build_table(model, cycle)
     assert with_twins.feasible.any() and sum(with_twins.limit_failures.values()) > 0
+    for table in (with_twins, every_column):  # plain counts, as a report's JSON writes them
+        assert all(type(count) is int for count in table.limit_failures.values())
     assert_same_table(with_twins, every_column)
 
     # The programme leaves the copies out before it merges equal state inputs: the same steps.
