@@ -294,6 +294,14 @@ class State:
         ``grid[i] + change[k]``, and from every other point it is infeasible (``first > last``:
         from none). It returns ``None`` where some control has no such form (the programme
         then uses the transition), and it agrees with the transition to the bit.
+    preimages
+        ``preimages[variant]`` (``None``: for ``transition``) is ``preimage(targets, lower, upper,
+        rounds, dt_s, *inputs)``, the inputs as 1-D arrays, one entry per target: the state
+        from which each entry's inputs land on its target, as the programme's boundary lines
+        find it by iterating the transition (from the target held within ``[lower, upper]``,
+        ``x += target - transition(x)`` until the residual is at most ``1e-12 + 1e-10
+        |target|``, in at most ``rounds`` evaluations; NaN where that is not reached), to the
+        bit, in one call rather than one per round (a battery's in compiled code).
     ordered_by
         ``ordered_by(*inputs)``, the inputs as 1-D arrays over the controls: one number per
         control such that, from every state, the next state never rises as the number rises
@@ -323,6 +331,7 @@ class State:
     choices: tuple[float, ...] | None = None
     variants: Mapping[str, Callable[..., np.ndarray]] = field(default_factory=dict)
     shifts: Mapping[str | None, Callable[..., tuple | None]] = field(default_factory=dict)
+    preimages: Mapping[str | None, Callable[..., np.ndarray]] = field(default_factory=dict)
     ordered_by: Callable[..., np.ndarray] | None = None
     energy_j_per_unit: float | None = None
     tolerance: float | None = None

@@ -56,6 +56,9 @@ KEYED_STRIDE = 8
 PRUNE_WIDTH = 512
 PARTIAL_KEEPS = 0.9
 PARTIAL_PAUSE = 16
+# The boundary lines' fixed-point iteration: at most this many evaluations of the transition
+# (the change of state depends weakly on the state: a few do).
+PREIMAGE_ROUNDS = 10
 
 
 class Problem:
@@ -125,10 +128,13 @@ class Problem:
         """States from which control ``ks[j]`` lands on ``targets[j]`` (fixed-point iteration).
         A point stops moving once it has converged, so that its preimage is the same whatever
         else is asked in the same call."""
-        x = np.clip(targets.copy(), self.grid[0], self.grid[-1])
         inputs = [a[ks] for a in step.inputs]
+        if self.cont.preimage is not None:  # the same iteration in one call (State.preimages)
+            return np.asarray(self.cont.preimage(targets, self.grid[0], self.grid[-1], PREIMAGE_ROUNDS, self.dt,
+                                                 *inputs), dtype=float)
+        x = np.clip(targets.copy(), self.grid[0], self.grid[-1])
         tolerance = 1e-12 + 1e-10 * np.abs(targets)
-        for _ in range(10):  # the change of state depends weakly on the state: a few rounds do
+        for _ in range(PREIMAGE_ROUNDS):
             nxt = np.asarray(self.cont.transition(x, self.dt, *inputs), dtype=float)
             residual = targets - nxt
             moving = np.abs(residual) > tolerance  # False for NaN: infeasible, stays NaN

@@ -49,6 +49,7 @@ class StateSpec:
     target: float | None
     tolerance: float = 1e-3  # half-width of the terminal window
     shift: Callable[..., tuple | None] | None = None  # the transition as a change per control (State.shifts)
+    preimage: Callable[..., np.ndarray] | None = None  # the transition's preimages in one call (State.preimages)
 
 
 @dataclass
@@ -166,14 +167,13 @@ def all_state_specs(table: LookupTable, options: DPOptions) -> tuple[list[StateS
     for component in table.model.topology.instances.values():
         for state in component.states():
             name = component.dotted(state.name)
-            if options.variant and options.variant in state.variants:
-                transition, shift = state.variants[options.variant], state.shifts.get(options.variant)
-            else:
-                transition, shift = state.transition, state.shifts.get(None)
+            variant = options.variant if options.variant and options.variant in state.variants else None
+            transition = state.variants[variant] if variant else state.transition
+            shift, preimage = state.shifts.get(variant), state.preimages.get(variant)
             initial = options.initial.get(name, state.initial)
             target = options.target[name] if name in options.target else state.target
             tolerance = options.tolerances.get(name, state.tolerance if state.tolerance else options.tolerance)
-            spec = StateSpec(name, component, state, transition, initial, target, float(tolerance), shift)
+            spec = StateSpec(name, component, state, transition, initial, target, float(tolerance), shift, preimage)
             (discrete if state.discrete else continuous).append(spec)
     names = {s.name for s in continuous}
     for name in options.grid:

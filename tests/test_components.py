@@ -273,6 +273,41 @@ def test_battery_next_soc_falls_with_its_declared_order(name, scale, variant):
                                                                           & (runs == 1).any(axis=0)].all()
 
 
+@pytest.mark.parametrize("name,scale", [("battery_nimh_6_5ah", 1.0), ("battery_prius2010_6_5ah", 0.6),
+                                        ("battery_prius2010_6_5ah", 1.7)])
+@pytest.mark.parametrize("variant", [None, "nominal"])
+def test_battery_preimages_are_the_programmes_iteration_to_the_bit(name, scale, variant):
+    # State.preimages: the boundary lines' fixed-point iteration over the transition, in one
+    # compiled call, gives the iteration's states to the bit and NaN where it does not reach
+    # its target (past a limit, a target out of reach), over targets past the SOC window.
+    from ashev.dp import PREIMAGE_ROUNDS
+
+    bat = entry(name, scale=scale)
+    state = bat.states()[0]
+    transition = state.variants[variant] if variant else state.transition
+    rng = np.random.default_rng(11)
+    n = 4000
+    lower, upper = state.lower, state.upper
+    targets = rng.uniform(lower - 0.02, upper + 0.02, n)
+    discharge, charge = bat.power_limits(np.linspace(lower, upper, 41))
+    power = rng.uniform(-1.2 * charge.max(), 1.2 * discharge.max(), n) * rng.choice([0.0, 1.0, 1.0, 1.0], n)
+    voltage = rng.uniform(150.0, 300.0, n)
+    current = power / voltage
+    for rounds in (PREIMAGE_ROUNDS, 2):
+        x = np.clip(targets, lower, upper)
+        tolerance = 1e-12 + 1e-10 * np.abs(targets)
+        for _ in range(rounds):
+            residual = targets - transition(x, 1.0, current, voltage)
+            moving = np.abs(residual) > tolerance
+            if not moving.any():
+                break
+            x = np.where(moving, x + residual, x)
+        expected = np.where(np.abs(residual) <= tolerance, x, np.nan)
+        found = state.preimages[variant](targets, lower, upper, rounds, 1.0, current, voltage)
+        np.testing.assert_array_equal(found, expected)
+        assert np.isnan(expected).any() and (~np.isnan(expected)).any()
+
+
 def test_battery_shift_form_declines_limits_with_two_peaks():
     from ashev_std.battery import _superlevel_runs
 

@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
-from ashev import State
+from ashev import State, dp
 from ashev.dp import DPOptions, Problem, solve
 
 
@@ -596,6 +596,41 @@ def test_a_transition_given_as_shifts_gives_the_tables_optimum(monkeypatch):
     assert shifted.cost_to_go == pytest.approx(tabled.cost_to_go, rel=1e-12)
     assert shifted.cost == pytest.approx(tabled.cost, rel=1e-12)
     np.testing.assert_array_equal(shifted.combos, tabled.combos)
+
+
+@pytest.mark.parametrize("variant", [None, "nominal"])
+def test_preimages_in_one_call_give_the_same_programme(monkeypatch, variant):
+    # The battery's boundary-line preimages in one compiled call (State.preimages): the same
+    # cost-to-go, boundary lines and optimum to the bit as the programme's own iteration, on
+    # the thesis's powersplit over HWFET's first 120 s.
+    from ashev_std.thesis import thesis_spec
+
+    import ashev
+    from ashev import dp_problem
+    from ashev.cycles import load_cycle
+    from ashev.table import build_table
+
+    table = build_table(ashev.assemble(ashev.topology_from_dict(thesis_spec("powersplit"))), load_cycle("hwfet_start"))
+    options = DPOptions(grid={"bat.soc": 301}, variant=variant)
+    calls = []
+    original = dp.Problem._preimages
+
+    def recording(self, step, targets, ks):
+        calls.append(self.cont.preimage is not None)
+        return original(self, step, targets, ks)
+
+    monkeypatch.setattr(dp.Problem, "_preimages", recording)
+    fast = Problem(table, options).solve()
+    assert calls and all(calls)
+    specs = dp_problem.all_state_specs
+    monkeypatch.setattr(dp_problem, "all_state_specs", lambda *a: ([replace(s, preimage=None) for s in specs(*a)[0]],
+                                                                   specs(*a)[1]))
+    iterated = Problem(table, options).solve()
+    assert fast.status == iterated.status == "ok"
+    assert fast.cost_to_go == iterated.cost_to_go and fast.cost == iterated.cost
+    np.testing.assert_array_equal(fast.combos, iterated.combos)
+    for name, states in fast.states.items():
+        np.testing.assert_array_equal(states, iterated.states[name])
 
 
 def test_a_steps_discrete_moves_are_found_once_per_class_of_inputs():

@@ -29,7 +29,7 @@ from pydantic import Field, model_validator
 from ashev import (INPUT, OUTPUT, Component, ComponentParameters, EnergyTerm, Limit, Port, State, hookimpl,
                    port_power)
 
-from .battery_kernels import _pack_properties, _soc_pairs, _soc_table, fixed_voltage_changes
+from .battery_kernels import _pack_properties, _soc_pairs, _soc_preimages, _soc_table, fixed_voltage_changes
 
 
 class BatteryParameters(ComponentParameters):
@@ -195,6 +195,24 @@ class Battery(Component):
         power = np.asarray(current) * np.asarray(voltage)
         return self.soc_change(soc, dt_s, power, fixed_voltage=self.parameters.nominal_voltage_v)
 
+    def preimage(self, targets, lower, upper, rounds, dt_s, current, voltage):
+        """``transition``'s preimages (``State.preimages``) in one compiled call."""
+        return self._preimages(targets, lower, upper, rounds, dt_s, current, voltage, -1.0)
+
+    def preimage_nominal(self, targets, lower, upper, rounds, dt_s, current, voltage):
+        """``transition_nominal``'s preimages."""
+        return self._preimages(targets, lower, upper, rounds, dt_s, current, voltage,
+                               float(self.parameters.nominal_voltage_v))
+
+    def _preimages(self, targets, lower, upper, rounds, dt_s, current, voltage, fixed_voltage):
+        p = self.parameters
+        out = np.empty(np.shape(targets))
+        _soc_preimages(np.ascontiguousarray(targets, dtype=float), float(lower), float(upper), int(rounds),
+                       np.ascontiguousarray(current, dtype=float), np.ascontiguousarray(voltage, dtype=float),
+                       *self._pack_tables, float(dt_s), p.inverter_efficiency, p.coulombic_efficiency,
+                       self.capacity_ah(), fixed_voltage, out)
+        return out
+
     def shift_nominal(self, grid, dt_s, current, voltage):
         """``transition_nominal`` on the programme's state grid as one change per control: at
         a fixed voltage the change of SOC depends on the power alone, and each power limit
@@ -251,6 +269,7 @@ class Battery(Component):
             State("soc", "-", p.soc_min, p.soc_max, p.soc_initial, p.soc_initial,
                   ("terminal.current", "terminal.voltage"), self.transition, "state of charge",
                   variants={"nominal": self.transition_nominal}, shifts={"nominal": self.shift_nominal},
+                  preimages={None: self.preimage, "nominal": self.preimage_nominal},
                   ordered_by=_terminal_power,
                   energy_j_per_unit=3600.0 * self.capacity_ah() * p.nominal_voltage_v)
         ]
