@@ -152,13 +152,13 @@ def _soc_preimages(targets, lower, upper, rounds, current, voltage, table_soc, o
 
 
 def compile_kernels() -> None:
-    """The four compiled functions a run uses, once each on two points (the types of its calls;
-    ``fixed_voltage_changes`` serves only the fixed-voltage variant, which compiles it itself)."""
+    """The compiled functions a run uses, once each on two points (the types of its calls;
+    ``fixed_voltage_changes`` serves only the fixed-voltage variant, and ``_soc_pairs`` only a
+    call of the transition on pairs from outside a run, which compile them themselves)."""
     soc, power = np.array([0.5, 0.6]), np.array([1.0, -1.0])
     props = np.empty((5, 2))
     _pack_properties(soc, soc.copy(), np.ones(2), np.ones(2), np.ones(2), 0.5, 2.0, 0.9, props)
     _soc_table(soc, props[0], props[1], props[2], props[3], props[4], power, 1.0, 0.9, 0.9, 1.0, -1.0,
                np.empty((2, 2)))
-    _soc_pairs(soc, power, props, 1.0, 0.9, 0.9, 1.0, -1.0, np.empty(2))
     _soc_preimages(soc, 0.0, 1.0, 10, power, power, soc.copy(), np.ones(2), np.ones(2), np.ones(2), 0.5, 2.0, 1.0,
                    0.9, 0.9, 1.0, -1.0, np.empty(2))
