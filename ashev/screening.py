@@ -359,7 +359,13 @@ class LocalExecutor:
     a one-process pool, and a free worker takes the oldest waiting evaluation of a topology it
     has evaluated, else of one no worker has, else the oldest. The order changes no result: a
     search asks for its points in its own order, whoever evaluates them.
+
+    Each worker holds ``IN_FLIGHT`` tasks where that many wait, so that the next is in its
+    queue when it finishes one: handing a result back and the next task out took 2.5 ms of a
+    worker's time per evaluation on the US06 stage (9 % of it), idle.
     """
+
+    IN_FLIGHT = 2
 
     def __init__(self, workers: int):
         import multiprocessing
@@ -369,7 +375,7 @@ class LocalExecutor:
         self.capacity = workers
         self.pools = [ProcessPoolExecutor(max_workers=1, mp_context=context, initializer=_init_worker)
                       for _ in range(workers)]
-        self.busy = [False] * workers
+        self.busy = [0] * workers  # tasks each worker holds
         self.owner: dict[str, int] = {}  # topology key -> the worker that evaluated it first
         self.waiting: list[tuple[str, dict, Future]] = []
         self.lock = threading.Lock()  # the pools' threads hand out the next task as they finish one
@@ -382,7 +388,9 @@ class LocalExecutor:
             self._dispatch()
         return future
 
-    def _next_for(self, worker: int) -> int:
+    def _next_for(self, worker: int, ahead: bool = False) -> int | None:
+        """The waiting task the worker takes next: of a topology it has, else of one no worker
+        has, else (unless the task is to wait ``ahead`` in its queue) the oldest."""
         fresh = None
         for j, (key, _, _) in enumerate(self.waiting):
             owner = self.owner.get(key)
@@ -390,28 +398,33 @@ class LocalExecutor:
                 return j
             if owner is None and fresh is None:
                 fresh = j
-        return 0 if fresh is None else fresh
+        return fresh if fresh is not None or ahead else 0
 
     def _dispatch(self) -> None:
-        """Give every free worker a waiting task (the lock is held)."""
-        for worker, pool in enumerate(self.pools):
-            while not self.busy[worker] and self.waiting:
-                key, task, future = self.waiting.pop(self._next_for(worker))
-                if not future.set_running_or_notify_cancel():
-                    continue
-                self.owner.setdefault(key, worker)
-                try:
-                    inner = pool.submit(evaluate_point, task)
-                except (BrokenProcessPool, RuntimeError) as exc:  # its process died, or it shut down
-                    future.set_exception(exc)
-                    continue
-                self.busy[worker] = True
-                inner.add_done_callback(lambda inner, worker=worker, future=future: self._finished(worker, future,
-                                                                                                   inner))
+        """Give every free worker a waiting task, then every worker one more to hold (the lock
+        is held)."""
+        for depth in range(1, self.IN_FLIGHT + 1):
+            for worker, pool in enumerate(self.pools):
+                while self.busy[worker] < depth and self.waiting:
+                    j = self._next_for(worker, ahead=depth > 1)
+                    if j is None:
+                        break
+                    key, task, future = self.waiting.pop(j)
+                    if not future.set_running_or_notify_cancel():
+                        continue
+                    self.owner.setdefault(key, worker)
+                    try:
+                        inner = pool.submit(evaluate_point, task)
+                    except (BrokenProcessPool, RuntimeError) as exc:  # its process died, or it shut down
+                        future.set_exception(exc)
+                        continue
+                    self.busy[worker] += 1
+                    inner.add_done_callback(lambda inner, worker=worker, future=future: self._finished(worker, future,
+                                                                                                       inner))
 
     def _finished(self, worker: int, future: Future, inner: Future) -> None:
         with self.lock:
-            self.busy[worker] = False
+            self.busy[worker] -= 1
             self._dispatch()
         if inner.cancelled():  # only as the pools shut down
             future.set_exception(CancelledError())

@@ -250,6 +250,45 @@ def test_a_free_local_worker_takes_a_topology_it_has_evaluated_first():
         assert executor._next_for(0) == 1
         executor.waiting = [("b", {}, None), ("b", {}, None)]
         assert executor._next_for(0) == 0
+        # A task to hold in the queue, behind the one it runs, is never another worker's.
+        assert executor._next_for(0, ahead=True) is None
+        executor.waiting = [("b", {}, None), ("c", {}, None)]
+        assert executor._next_for(0, ahead=True) == 1
     finally:
         executor.waiting = []
         executor.close()
+
+
+def test_the_local_pool_gives_every_free_worker_a_task_before_one_a_second(monkeypatch):
+    """With two tasks waiting, each of two idle workers runs one (none holds two while the
+    other idles); with more, each holds one more in its queue, of its own topologies or new
+    ones; a finished task frees its place."""
+    import threading
+    from concurrent.futures import Future
+
+    from ashev import screening
+
+    submitted, inner = [], []
+
+    class Pool:  # a worker's one-process pool, without the process
+        def __init__(self, worker):
+            self.worker = worker
+
+        def submit(self, function, task):
+            submitted.append((self.worker, task["key"]))
+            inner.append(Future())
+            return inner[-1]
+
+    executor = screening.LocalExecutor.__new__(screening.LocalExecutor)  # its constructor starts processes
+    executor.capacity, executor.pools, executor.lock = 2, [Pool(0), Pool(1)], threading.Lock()
+    executor.busy, executor.owner, executor.waiting = [0, 0], {}, []
+    monkeypatch.setattr(screening, "topology_key", lambda task: task["key"])
+    first = [executor.submit({"key": key}) for key in ("a", "b")]
+    assert submitted == [(0, "a"), (1, "b")] and executor.busy == [1, 1]
+    for key in ("b", "a", "c", "d"):
+        executor.submit({"key": key})
+    assert submitted[2:] == [(1, "b"), (0, "a")] and executor.busy == [2, 2]
+    assert [key for key, _, _ in executor.waiting] == ["c", "d"]
+    inner[0].set_result({"score": 1.0})  # worker 0 finishes "a": it takes the oldest new topology
+    assert first[0].result() == {"score": 1.0} and submitted[4:] == [(0, "c")] and executor.busy == [2, 2]
+    assert first[1].running()
