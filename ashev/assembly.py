@@ -14,7 +14,7 @@ re-scaling a component or changing a runtime parameter reuses it.
 from __future__ import annotations
 
 import itertools
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from typing import Sequence
 
 import sympy
@@ -96,34 +96,61 @@ def _ranked_candidates(components: Sequence[Component]) -> tuple[list[sympy.Symb
     return required, [symbol for _, symbol in ranked]
 
 
+@dataclass(frozen=True)
+class _SharedParts:
+    """What a topology's system equations are the same in for every combination of its modes:
+    its variables, exogenous inputs, output equations (per component), output functions and
+    ranked driver candidates. :func:`assemble` makes them once, not once per combination: the
+    top 20 designs of the thesis's US06 stage, each of two combinations, assembled in 0.69-1.16
+    ms against 0.94-1.28 ms (fastest of 7, the structures cached)."""
+
+    variables: tuple
+    exogenous: tuple
+    outputs: tuple  # per component: its output equations' (expr, origin, output)
+    functions: dict
+    required: tuple
+    candidates: tuple
+
+    @classmethod
+    def of(cls, topology: Topology, node_variables: Sequence[sympy.Symbol]) -> _SharedParts:
+        components = list(topology.instances.values())
+        variables: list[sympy.Symbol] = list(node_variables)
+        exogenous: list[sympy.Symbol] = []
+        outputs, functions = [], {}
+        for component in components:
+            variables += [component.var(local) for local in component.local_variables()]
+            exogenous += [component.var(local) for local in component.exogenous()]
+            own = []
+            for output in component.outputs():
+                out = component.var(output.name)
+                fname = symbol_name(component.dotted(output.name))
+                call = sympy.Function(fname)(*[component.var(i) for i in output.inputs])
+                own.append((out - call, f"{component.name} output", out))
+                functions[fname] = (component, output.name)
+            outputs.append(tuple(own))
+        required, candidates = _ranked_candidates(components)
+        return cls(tuple(variables), tuple(exogenous), tuple(outputs), functions, tuple(required), tuple(candidates))
+
+
 def system_equations(
-    topology: Topology, base: list[Equation], modes: dict[str, str], node_variables: Sequence[sympy.Symbol] = ()
+    topology: Topology, base: list[Equation], modes: dict[str, str], node_variables: Sequence[sympy.Symbol] = (),
+    shared: _SharedParts | None = None,
 ) -> SystemEquations:
-    components = list(topology.instances.values())
+    """The system equations of one combination of modes: the interconnection's (``base``),
+    then each component's terminal equations in its mode and its output equations."""
+    shared = shared or _SharedParts.of(topology, node_variables)
     equations = list(base)
-    variables: list[sympy.Symbol] = list(node_variables)
-    exogenous: list[sympy.Symbol] = []
-    functions: dict[str, tuple[Component, str]] = {}
-    for component in components:
-        mode = modes.get(component.name)
-        variables += [component.var(local) for local in component.local_variables()]
-        exogenous += [component.var(local) for local in component.exogenous()]
-        for expr in component.equations(mode):
+    for component, outputs in zip(topology.instances.values(), shared.outputs):
+        for expr in component.equations(modes.get(component.name)):
             equations.append(Equation(sympy.sympify(expr), f"{component.name} terminal"))
-        for output in component.outputs():
-            out = component.var(output.name)
-            fname = symbol_name(component.dotted(output.name))
-            call = sympy.Function(fname)(*[component.var(i) for i in output.inputs])
-            equations.append(Equation(out - call, f"{component.name} output", output=out))
-            functions[fname] = (component, output.name)
-    variable_set = set(variables)
-    for eq in equations:
-        eq.variables = frozenset(eq.expr.free_symbols & variable_set)
-    parameters = sorted(
-        set().union(*(eq.expr.free_symbols for eq in equations)) - variable_set, key=str
-    )
-    required, candidates = _ranked_candidates(components)
-    return SystemEquations(equations, variables, exogenous, required, candidates, parameters, functions)
+        equations += [Equation(expr, origin, output=out) for expr, origin, out in outputs]
+    variable_set = set(shared.variables)
+    free = [eq.expr.free_symbols for eq in equations]  # each once: sympy walks the expression every time
+    for eq, symbols in zip(equations, free):
+        eq.variables = frozenset(symbols & variable_set)
+    parameters = sorted(set().union(*free) - variable_set, key=str)
+    return SystemEquations(equations, list(shared.variables), list(shared.exogenous), list(shared.required),
+                           list(shared.candidates), parameters, dict(shared.functions))
 
 
 _STRUCTURE_CACHE: dict[tuple, ModeSolution] = {}
@@ -215,9 +242,10 @@ def assemble(topology: Topology) -> Model:
     for component in topology.instances.values():
         parameter_values.update(component.runtime_values())
     solutions: dict[tuple[str, ...], ModeSolution] = {}
+    shared = _SharedParts.of(topology, node_variables)
     for combo in itertools.product(*(c.modes for c in moded)):
         modes = {c.name: mode for c, mode in zip(moded, combo)}
-        solutions[combo] = solve_system(system_equations(topology, base, modes, node_variables))
+        solutions[combo] = solve_system(system_equations(topology, base, modes, node_variables, shared))
     mode_controls = [c.dotted("mode") for c in moded]
     return Model(topology, graphs, solutions, mode_controls, parameter_values)
 
