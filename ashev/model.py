@@ -68,6 +68,10 @@ class ModeSolution:
             [self.solution[v] for v in self.unknowns],
             modules=[placeholders, "numpy"],
             cse=True,
+            # No docstring: sympy prints the whole expression for it, 0.86 s of 40 first
+            # evaluations' 7.9 s on the thesis's US06 stage (and the function's name is all a
+            # traceback shows).
+            docstring_limit=-1,
         )
 
     def bind(self, components: Mapping[str, Component]):
