@@ -416,16 +416,19 @@ class _ColumnTwins:
             same = equal if same is None else same & equal
         return same
 
-    def runs(self, twinned: np.ndarray, width: int) -> list[tuple[int, int, bool]]:
-        """``(first step, end, twinned)`` of blocks of consecutive steps alike, each of about
-        ``BLOCK_ENTRIES`` entries of the columns it evaluates (a twinned step's first columns
-        only)."""
-        edges = np.concatenate(([0], np.flatnonzero(twinned[1:] != twinned[:-1]) + 1, [twinned.size]))
-        blocks = []
-        for lo, hi in zip(edges[:-1].tolist(), edges[1:].tolist()):
-            step = max(1, BLOCK_ENTRIES // (self.first.size if twinned[lo] else width))
-            blocks += [(a, min(hi, a + step), bool(twinned[lo])) for a in range(lo, hi, step)]
-        return blocks
+
+def _step_blocks(twinned: np.ndarray, width: int, twin_width: int) -> list[tuple[int, int, bool]]:
+    """``(first step, end, twinned)`` of the blocks a table is evaluated in: consecutive steps
+    alike, each block of about ``BLOCK_ENTRIES`` entries of the columns it evaluates (``width``,
+    or a twinned step's first columns, ``twin_width``)."""
+    edges = np.concatenate(([0], np.flatnonzero(twinned[1:] != twinned[:-1]) + 1, [twinned.size]))
+    blocks = []
+    for lo, hi in zip(edges[:-1].tolist(), edges[1:].tolist()):
+        if lo == hi:  # no steps
+            continue
+        step = max(1, BLOCK_ENTRIES // max(twin_width if twinned[lo] else width, 1))
+        blocks += [(a, min(hi, a + step), bool(twinned[lo])) for a in range(lo, hi, step)]
+    return blocks
 
 
 @dataclass
@@ -447,25 +450,21 @@ class _Setup:
         return len(next(iter(self.exogenous.values())))
 
     def values(self, rows, columns=None, *, block: bool = False) -> dict[str, np.ndarray]:
-        """Driver values of the steps ``rows`` x every combination, of the entries ``(rows[k],
-        columns[k])``, or (``block``) of the steps ``rows`` x the combinations ``columns``."""
-        if block:
-            values = {name: array[rows, None] for name, array in self.exogenous.items()}
-            for name, array in self.control_values.items():
-                values[name] = array[:, columns] if array.shape[0] == 1 else array[rows][:, columns]
-            return values
-        return driver_values(self.exogenous, self.control_values, rows, columns)
+        return driver_values(self.exogenous, self.control_values, rows, columns, block=block)
 
 
 def driver_values(exogenous: Mapping[str, np.ndarray], control_values: Mapping[str, np.ndarray], rows,
-                  columns=None) -> dict[str, np.ndarray]:
-    """Driver values of a table's block ``rows`` (steps) x every combination, or, with
-    ``columns``, of the entries ``(rows[k], columns[k])``; ``control_values`` as
-    :class:`LookupTable` holds them, ``(1, C)`` or ``(steps, C)``."""
-    if columns is None:
+                  columns=None, *, block: bool = False) -> dict[str, np.ndarray]:
+    """Driver values of a table's block ``rows`` (steps) x every combination, of the entries
+    ``(rows[k], columns[k])`` with ``columns``, or with ``block`` of the steps ``rows`` x the
+    combinations ``columns``; ``control_values`` as :class:`LookupTable` holds them, ``(1, C)``
+    or ``(steps, C)``."""
+    if columns is None or block:
         values = {name: array[rows, None] for name, array in exogenous.items()}
         for name, array in control_values.items():
             values[name] = array if array.shape[0] == 1 else array[rows]
+            if columns is not None:
+                values[name] = values[name][:, columns]
         return values
     values = {name: array[rows] for name, array in exogenous.items()}
     for name, array in control_values.items():
@@ -535,12 +534,8 @@ def _build(model: Model, cycle: Any, setup: _Setup, hint: FeasibilityHint | None
     failures = {c.dotted(limit.name): 0 for c, limit in limits}
     twins = _ColumnTwins.of(control_values)
     copies = None if twins is None else np.zeros((steps, n_comb), dtype=bool)
-    if twins is None:
-        block = max(1, BLOCK_ENTRIES // max(n_comb, 1))
-        runs = [(lo, min(steps, lo + block), False) for lo in range(0, steps, block)]
-    else:
-        runs = twins.runs(twins.steps(control_values), n_comb)
-    for lo, hi, twinned in runs:
+    flags = np.zeros(steps, dtype=bool) if twins is None else twins.steps(control_values)
+    for lo, hi, twinned in _step_blocks(flags, n_comb, n_comb if twins is None else twins.first.size):
         # What the table keeps of the block: (its rows, the variable, a factor).
         kept = [(costs[c.dotted(cost.name)][lo:hi], c.dotted(cost.rate), cycle.dt_s) for c, cost in costs_spec]
         kept += [(state_inputs[c.dotted(state.name)][c.dotted(i)][lo:hi], c.dotted(i), None)

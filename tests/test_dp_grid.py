@@ -206,17 +206,32 @@ def test_the_factorised_two_state_step_equals_the_plain_one(seed, monkeypatch):
     change = rng.uniform(0.0, 0.2, (G, G))
     index_t = np.ascontiguousarray(index.transpose(0, 2, 1))
     weight_t = np.ascontiguousarray(weight.transpose(0, 2, 1))
-    plain = np.empty((G, 91))
-    dp_grid.backward_rows_2d(J, index_t, weight_t, n, cost, nd, change, plain, 0, 13)
+
+    def factorised(problem, out, chunks):
+        problem._factorised_2d(J, index_t, weight_t, cost, split, out, chunks)
+
+    assert_as_the_row_kernel(monkeypatch, factorised, J, index_t, weight_t, n, cost, nd, change)
+
+
+def assert_as_the_row_kernel(monkeypatch, kernel, J, index_t, weight_t, n, cost, nd, change):
+    """``kernel(problem, out, chunks)`` on a bare :class:`GridProblem`, serial and by row
+    blocks on threads, gives the plain row kernel's cost-to-go over every (present state,
+    control): infeasible at the same points, equal to rounding elsewhere (its corners may be
+    added in another order). The step has feasible and infeasible points."""
+    from ashev import dp_grid
+
+    G, points = J.shape[0], int(np.prod(n))
+    plain = np.empty((G, points))
+    dp_grid.backward_rows_2d(J, index_t, weight_t, n, cost, nd, change, plain, 0, int(n[0]))
     assert (plain < dp_grid.LIMIT).any() and (plain >= dp_grid.LIMIT).any()
     problem = object.__new__(dp_grid.GridProblem)
     problem.n, problem.change = n, change
     monkeypatch.setattr(dp_grid, "PARALLEL_STEP_WORK", 0)  # a small step on threads too
     for chunks in (1, 3):
-        factorised = np.empty((G, 91))
-        problem._factorised_2d(J, index_t, weight_t, cost, split, factorised, chunks)
-        np.testing.assert_array_equal(factorised >= dp_grid.LIMIT, plain >= dp_grid.LIMIT)
-        np.testing.assert_allclose(factorised, plain, rtol=1e-14, atol=0)
+        out = np.full((G, points), -1.0)
+        kernel(problem, out, chunks)
+        np.testing.assert_array_equal(out >= dp_grid.LIMIT, plain >= dp_grid.LIMIT)
+        np.testing.assert_allclose(out, plain, rtol=1e-14, atol=0)
 
 
 def random_column_step(rng, falling):
@@ -275,22 +290,14 @@ def test_the_column_kernel_equals_the_row_kernel(seed, falling, monkeypatch):
     # blocks on threads. Infeasible corners with and without weight, weights snapped to 0 and
     # 1, points off both grids, ties in cost. The corners are added in another order: equal
     # to rounding, and infeasible at the same points.
-    from ashev import dp_grid
-
     rng = np.random.default_rng(300 + seed)
     n, J, cells, index_t, weight_t, cost, nd, split, change = random_column_step(rng, falling)
     assert split is not None
-    plain = np.empty((3, 91))
-    dp_grid.backward_rows_2d(J, index_t, weight_t, n, cost, nd, change, plain, 0, 13)
-    assert (plain < dp_grid.LIMIT).any() and (plain >= dp_grid.LIMIT).any()
-    problem = object.__new__(dp_grid.GridProblem)
-    problem.n, problem.change = n, change
-    monkeypatch.setattr(dp_grid, "PARALLEL_STEP_WORK", 0)  # a small step on threads too
-    for chunks in (1, 3):
-        columns = np.full((3, 91), -1.0)
-        assert problem._columns_2d(J, cells, cost, split, columns, chunks)
-        np.testing.assert_array_equal(columns >= dp_grid.LIMIT, plain >= dp_grid.LIMIT)
-        np.testing.assert_allclose(columns, plain, rtol=1e-14, atol=0)
+
+    def columns(problem, out, chunks):
+        assert problem._columns_2d(J, cells, cost, split, out, chunks)
+
+    assert_as_the_row_kernel(monkeypatch, columns, J, index_t, weight_t, n, cost, nd, change)
 
 
 def test_the_column_kernel_is_left_where_classes_do_not_pay():

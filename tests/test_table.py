@@ -451,7 +451,8 @@ def test_twin_columns_share_every_value_to_the_bit(monkeypatch):
 
     flags = np.array([True] * 5 + [False] * 3 + [True])
     monkeypatch.setattr(table_module, "BLOCK_ENTRIES", 8)  # two twinned steps (4 first columns) or one of 6
-    assert twins.runs(flags, 6) == [(0, 2, True), (2, 4, True), (4, 5, True), (5, 6, False), (6, 7, False),
-                                    (7, 8, False), (8, 9, True)]
+    assert table_module._step_blocks(flags, 6, twins.first.size) == [
+        (0, 2, True), (2, 4, True), (4, 5, True), (5, 6, False), (6, 7, False), (7, 8, False), (8, 9, True)]
+    assert table_module._step_blocks(np.zeros(0, dtype=bool), 6, 4) == []  # no steps, no blocks
     assert _ColumnTwins.of({"a": fixed}) is None  # nothing depends on the step
     assert _ColumnTwins.of({"a": np.array([[1.0, 2.0]]), "b": np.zeros((3, 2))}) is None  # no twins
