@@ -5,7 +5,8 @@ Started once by ``tests/test_fuzz.py``: it imports ashev and assembles the shipp
 request per line (``{"argv": [...], "cwd": DIR}``) and answers one JSON line per request:
 ``{"rc", "stdout", "stderr", "seconds", "max_rss_bytes"}``. The child's address space may grow
 by at most ``FUZZ_MEMORY_BYTES`` beyond the server's and it is killed after
-``FUZZ_TIMEOUT_S`` (rc ``"timeout"``); a Python exception that escapes the CLI is printed with
+``FUZZ_TIMEOUT_S`` (rc ``"timeout"``), or after the request's own ``"timeout_s"`` (the test's
+warm-up runs, which compile numba's kernels into its on-disk cache); a Python exception that escapes the CLI is printed with
 its traceback and exits 99.
 """
 
@@ -76,7 +77,8 @@ def serve() -> None:
             child(request, out_path, err_path)
         rc: int | str = "timeout"
         usage = None
-        while time.perf_counter() - start < TIMEOUT_S:
+        limit_s = float(request.get("timeout_s", TIMEOUT_S))
+        while time.perf_counter() - start < limit_s:
             done, status, usage = os.wait4(pid, os.WNOHANG)
             if done:
                 rc = os.waitstatus_to_exitcode(status)

@@ -106,8 +106,11 @@ class Server:
         assert self.process.stdout.readline().strip() == "ready"
         self.answers = []
 
-    def run(self, argv, cwd) -> dict:
-        self.process.stdin.write(json.dumps({"argv": [str(a) for a in argv], "cwd": str(cwd)}) + "\n")
+    def run(self, argv, cwd, *, timeout_s: float | None = None) -> dict:
+        request = {"argv": [str(a) for a in argv], "cwd": str(cwd)}
+        if timeout_s is not None:
+            request["timeout_s"] = timeout_s
+        self.process.stdin.write(json.dumps(request) + "\n")
         self.process.stdin.flush()
         answer = json.loads(self.process.stdout.readline())
         self.answers.append(answer)
@@ -132,8 +135,9 @@ class Server:
 
 
 @pytest.fixture(scope="module")
-def server():
+def server(workdir):
     s = Server()
+    warm_up(s, workdir)
     yield s
     print("\n" + s.summary())
     s.close()
@@ -147,6 +151,27 @@ def workdir(tmp_path_factory):
 
 
 CYCLE_ROWS = [[t, min(t, 20 - t) * 0.8, 0] for t in range(21)]  # 0 -> 8 m/s -> 0 in 20 s
+
+
+WARM_UP_TIMEOUT_S = 300
+
+
+def warm_up(server: Server, workdir: Path) -> None:
+    """Run each base once, without the time limit: the first run of a kind of model compiles
+    its numba kernels (10 s on a slow machine) and leaves them in the on-disk cache, so the
+    limit measures a command, not a compiler. ``test_the_unmutated_inputs_run`` runs them again
+    within it."""
+    for name in TOPOLOGIES:
+        path = workdir / f"warm_{name}.yaml"
+        path.write_text(yaml_text(base_topology(name, workdir)), encoding="utf-8")
+        answer = server.run(["run", path, "--grid", "bat.soc=51"], workdir, timeout_s=WARM_UP_TIMEOUT_S)
+        assert answer["rc"] == 0, answer
+    path = workdir / "warm_plan.yaml"
+    path.write_text(yaml_text(base_plan(workdir)), encoding="utf-8")
+    answer = server.run(["screen", path, "--db", workdir / "warm.db", "--workers", "1"], workdir,
+                        timeout_s=WARM_UP_TIMEOUT_S)
+    assert answer["rc"] == 0, answer
+    server.answers.clear()  # the summary reports the probe's commands
 
 
 def write_cycle(path: Path, rows, header=("time_s", "speed_m_per_s", "grade")) -> None:
