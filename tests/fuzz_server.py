@@ -6,8 +6,8 @@ request per line (``{"argv": [...], "cwd": DIR}``) and answers one JSON line per
 ``{"rc", "stdout", "stderr", "seconds", "max_rss_bytes"}``. The child's address space may grow
 by at most ``FUZZ_MEMORY_BYTES`` beyond the server's and it is killed after
 ``FUZZ_TIMEOUT_S`` (rc ``"timeout"``), or after the request's own ``"timeout_s"`` (the test's
-warm-up runs, which compile numba's kernels into its on-disk cache); a Python exception that escapes the CLI is printed with
-its traceback and exits 99.
+warm-up runs, which compile numba's kernels into its on-disk cache); a Python exception that
+escapes the CLI is printed with its traceback and exits 99.
 """
 
 from __future__ import annotations
