@@ -12,13 +12,13 @@ same terminal condition:
 
 Timed: backward and forward passes (compilation excluded, reported apart). Printed:
 
-    dp_s=<s> baseline_s=<s> ratio=<baseline/dp> same_optimum=<true|false>
+    dp_s=<s> runs_s=<s,...> identical_runs=<true|false> baseline_s=<s> ratio=<baseline/dp> same_optimum=<true|false>
 
 for the thesis's fixed-voltage transitions, and the line before it the same figures for the
 SOC-dependent equivalent circuit. Last, the DP with the engine's on/off state as a discrete
 state (every start burns fuel) against the same DP without it, on the car's powersplit:
 
-    on_off_state: grid=<n> ... dp_s_without=<s> dp_s_with=<s> ratio=<with/without>
+    on_off_state: grid=<n> ... dp_s_without=<s> dp_s_with=<s> ratio=<with/without> runs_s_without=... runs_s_with=...
 
 Then the fixed-voltage DP again beside one CPU-bound background process (a busy laptop or a
 shared node), against its quiet time in the same run:
@@ -35,11 +35,14 @@ here: run first, it took the SOC-dependent solve's preparation from 0.02 to 0.13
 
 Every figure line ends with the 1-minute load before it was measured, flagged above 0.3.
 
-``--repeat N`` times ashev's one-state solves (fixed voltage and SOC-dependent) N times and
-reports the fastest: the first solve of a process runs 10-20 % slower here than the later ones.
+``--repeat N`` (default 3) times ashev's one-state solves (fixed voltage, SOC-dependent, and
+both sides of the on/off line) N times: ``dp_s`` is the fastest, ``runs_s`` lists them all, the first included (the first solve
+of a process ran 0.42-0.67 s here where the fastest of three ran 0.40-0.43 s: in the slow ones
+preparation, backward and forward passes were all 1.4-1.5x slower, a machine that was slow for
+that second, not a part of the solve). The thesis's method runs once (45 s).
 
     python benchmarks/bench_dp.py [--points 2001] [--skip-baseline] [--two-state-grid 201x51 | --skip-two-state]
-                                  [--skip-on-off] [--skip-contention] [--repeat 1]
+                                  [--skip-on-off] [--skip-contention] [--repeat 3]
 """
 
 from __future__ import annotations
@@ -128,7 +131,7 @@ def main() -> None:
     parser.add_argument("--skip-two-state", action="store_true")
     parser.add_argument("--skip-on-off", action="store_true")
     parser.add_argument("--skip-contention", action="store_true")
-    parser.add_argument("--repeat", type=run_count, default=1,
+    parser.add_argument("--repeat", type=run_count, default=3,
                         help="time ashev's one-state solves this many times and report the fastest")
     args = parser.parse_args()
 
@@ -158,12 +161,14 @@ def main() -> None:
             solution = problem.solve()
             runs.append((prepare + solution.backward_s + solution.forward_s, prepare, problem, solution))
         dp_s, prepare, problem, solution = min(runs, key=lambda run: run[0])
+        identical = all(run[3].cost_to_go == runs[0][3].cost_to_go for run in runs)
+        spread = f"runs_s={','.join(f'{run[0]:.3f}' for run in runs)} identical_runs={str(identical).lower()}"
         print(f"{label}: pruned controls per step {np.mean([s.combos.size for s in problem.steps]):.0f}; "
               f"prepare {prepare:.3f} s, backward {solution.backward_s:.3f} s, forward {solution.forward_s:.3f} s; "
               f"fuel {solution.cost:.3f} g, cost-to-go {solution.cost_to_go:.6f}, "
               f"final SOC {solution.states['bat.soc'][-1]:.5f}")
         if args.skip_baseline:
-            lines.append(f"dp_s={dp_s:.3f} repeat={args.repeat} {before}")
+            lines.append(f"dp_s={dp_s:.3f} {spread} {before}")
             continue
         reference = Problem(table, options)
         base_solution, backward, forward = baseline_solve(reference, table)
@@ -171,12 +176,12 @@ def main() -> None:
         same = abs(base_solution.cost_to_go - solution.cost_to_go) <= 1e-6 * abs(base_solution.cost_to_go)
         print(f"{label}: baseline backward {backward:.3f} s, forward {forward:.3f} s, "
               f"cost-to-go {base_solution.cost_to_go:.6f}")
-        lines.append(f"dp_s={dp_s:.3f} repeat={args.repeat} baseline_s={baseline_s:.3f} ratio={baseline_s / dp_s:.1f} "
+        lines.append(f"dp_s={dp_s:.3f} {spread} baseline_s={baseline_s:.3f} ratio={baseline_s / dp_s:.1f} "
                      f"same_optimum={'true' if same else 'false'} {before}")
     print(f"soc_dependent: {lines[0]}")
     print(lines[1])
     if not args.skip_on_off:
-        on_off(args.points)
+        on_off(args.points, args.repeat)
     if not args.skip_contention:
         contention(table, DPOptions(grid={"bat.soc": args.points}, variant="nominal", terminal_weight=weights))
     if not args.skip_two_state:
@@ -227,9 +232,10 @@ def contention(table, options: DPOptions, repeats: int = 3) -> None:
           f"threads={numba.get_num_threads()} {before}")
 
 
-def on_off(points: int) -> None:
+def on_off(points: int, repeats: int) -> None:
     """The DP with the engine's on/off state (a start burns fuel) against the same DP without it,
-    on the same table (the powersplit with the car's engine: idle, drag, its start fuel) and grid."""
+    on the same table (the powersplit with the car's engine: idle, drag, its start fuel) and grid;
+    the fastest of ``repeats`` solves of each."""
     before = f"[{load()}]"
     cycle = load_cycle("hwfet")
     figures = {}
@@ -242,17 +248,21 @@ def on_off(points: int) -> None:
         table = build_table(model, cycle)
         options = DPOptions(grid={"bat.soc": points}, terminal_weight=state_penalty_weights(model))
         Problem(table, replace(options, grid={"bat.soc": 11})).solve()  # compile
-        start = time.perf_counter()
-        problem = Problem(table, options)
-        solution = problem.solve()
-        dp_s = time.perf_counter() - start
+        runs = []
+        for _ in range(repeats):
+            start = time.perf_counter()
+            problem = Problem(table, options)
+            solution = problem.solve()
+            runs.append(time.perf_counter() - start)
+        dp_s = min(runs)
         starts = int(np.sum(np.diff(np.concatenate([[0.0], solution.states["ice.on"]])) > 0.5)) \
             if "ice.on" in solution.states else None
-        figures[label] = (dp_s, solution.cost, problem.discrete_values.size, starts)
-    (t0, c0, g0, _), (t1, c1, g1, n1) = figures["without"], figures["with"]
+        figures[label] = (dp_s, solution.cost, problem.discrete_values.size, starts, runs)
+    (t0, c0, g0, _, _), (t1, c1, g1, n1, _) = figures["without"], figures["with"]
+    listed = {label: ",".join(f"{t:.3f}" for t in figures[label][4]) for label in figures}
     print(f"on_off_state: grid={points} discrete_states without={g0} with={g1} dp_s_without={t0:.3f} "
-          f"dp_s_with={t1:.3f} ratio={t1 / t0:.2f} objective_without={c0:.3f} objective_with={c1:.3f} "
-          f"starts_with={n1} {before}")
+          f"dp_s_with={t1:.3f} ratio={t1 / t0:.2f} runs_s_without={listed['without']} runs_s_with={listed['with']} "
+          f"objective_without={c0:.3f} objective_with={c1:.3f} starts_with={n1} {before}")
 
 
 def two_state(soc_points: int, voltage_points: int) -> None:
