@@ -153,14 +153,9 @@ def main() -> None:
     for label, variant in (("soc_dependent", None), ("nominal_voltage", "nominal")):
         before = f"[{load()}]"
         options = DPOptions(grid={"bat.soc": args.points}, variant=variant, terminal_weight=weights)
-        runs = []
-        for _ in range(args.repeat):  # the fastest of them (the same solution every time)
-            start = time.perf_counter()
-            problem = Problem(table, options)
-            prepare = time.perf_counter() - start
-            solution = problem.solve()
-            runs.append((prepare + solution.backward_s + solution.forward_s, prepare, problem, solution))
-        dp_s, prepare, problem, solution = min(runs, key=lambda run: run[0])
+        runs = [(prepare + solution.backward_s + solution.forward_s, prepare, problem, solution)
+                for problem, solution, prepare, _ in timed_solves(table, options, args.repeat)]
+        dp_s, prepare, problem, solution = min(runs, key=lambda run: run[0])  # the fastest
         identical = all(run[3].cost_to_go == runs[0][3].cost_to_go for run in runs)
         spread = f"runs_s={','.join(f'{run[0]:.3f}' for run in runs)} identical_runs={str(identical).lower()}"
         print(f"{label}: pruned controls per step {np.mean([s.combos.size for s in problem.steps]):.0f}; "
@@ -207,17 +202,25 @@ def run_count(text: str) -> int:
     return value
 
 
+def timed_solves(table, options: DPOptions, repeats: int) -> list[tuple]:
+    """``repeats`` solves of one programme: ``(problem, solution, prepare_s, wall_s)`` each, the
+    preparation (``Problem``) and the whole (preparation and solve) timed apart."""
+    solves = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        problem = Problem(table, options)
+        prepare = time.perf_counter() - start
+        solution = problem.solve()
+        solves.append((problem, solution, prepare, time.perf_counter() - start))
+    return solves
+
+
 def contention(table, options: DPOptions, repeats: int = 3) -> None:
     """The fastest of ``repeats`` solves, quiet and then beside one CPU-bound process."""
     import numba
 
     def fastest() -> float:
-        times = []
-        for _ in range(repeats):
-            start = time.perf_counter()
-            Problem(table, options).solve()
-            times.append(time.perf_counter() - start)
-        return min(times)
+        return min(wall for *_, wall in timed_solves(table, options, repeats))
 
     before = f"[{load()}]"
     quiet = fastest()
@@ -248,12 +251,9 @@ def on_off(points: int, repeats: int) -> None:
         table = build_table(model, cycle)
         options = DPOptions(grid={"bat.soc": points}, terminal_weight=state_penalty_weights(model))
         Problem(table, replace(options, grid={"bat.soc": 11})).solve()  # compile
-        runs = []
-        for _ in range(repeats):
-            start = time.perf_counter()
-            problem = Problem(table, options)
-            solution = problem.solve()
-            runs.append(time.perf_counter() - start)
+        solves = timed_solves(table, options, repeats)
+        problem, solution, _, _ = solves[-1]
+        runs = [wall for *_, wall in solves]
         dp_s = min(runs)
         starts = int(np.sum(np.diff(np.concatenate([[0.0], solution.states["ice.on"]])) > 0.5)) \
             if "ice.on" in solution.states else None

@@ -156,21 +156,28 @@ CYCLE_ROWS = [[t, min(t, 20 - t) * 0.8, 0] for t in range(21)]  # 0 -> 8 m/s -> 
 WARM_UP_TIMEOUT_S = 300
 
 
+def run_the_bases(server: Server, workdir: Path, prefix: str = "", timeout_s: float | None = None):
+    """Each base topology run, and the base plan screened: ``(topology answers, plan answer)``."""
+    topologies = []
+    for name in TOPOLOGIES:
+        path = workdir / f"{prefix}{name}.yaml"
+        path.write_text(yaml_text(base_topology(name, workdir)), encoding="utf-8")
+        topologies.append(server.run(["run", path, "--grid", "bat.soc=51"], workdir, timeout_s=timeout_s))
+    path = workdir / f"{prefix}plan.yaml"
+    path.write_text(yaml_text(base_plan(workdir)), encoding="utf-8")
+    plan = server.run(["screen", path, "--db", workdir / f"{prefix}base.db", "--workers", "1"], workdir,
+                      timeout_s=timeout_s)
+    return topologies, plan
+
+
 def warm_up(server: Server, workdir: Path) -> None:
     """Run each base once, without the time limit: the first run of a kind of model compiles
     its numba kernels (10 s on a slow machine) and leaves them in the on-disk cache, so the
     limit measures a command, not a compiler. ``test_the_unmutated_inputs_run`` runs them again
     within it."""
-    for name in TOPOLOGIES:
-        path = workdir / f"warm_{name}.yaml"
-        path.write_text(yaml_text(base_topology(name, workdir)), encoding="utf-8")
-        answer = server.run(["run", path, "--grid", "bat.soc=51"], workdir, timeout_s=WARM_UP_TIMEOUT_S)
+    topologies, plan = run_the_bases(server, workdir, "warm_", WARM_UP_TIMEOUT_S)
+    for answer in [*topologies, plan]:
         assert answer["rc"] == 0, answer
-    path = workdir / "warm_plan.yaml"
-    path.write_text(yaml_text(base_plan(workdir)), encoding="utf-8")
-    answer = server.run(["screen", path, "--db", workdir / "warm.db", "--workers", "1"], workdir,
-                        timeout_s=WARM_UP_TIMEOUT_S)
-    assert answer["rc"] == 0, answer
     server.answers.clear()  # the summary reports the probe's commands
 
 
@@ -329,17 +336,13 @@ def test_mutated_topologies_run_or_are_refused_in_one_line(server, workdir, scal
 
 def test_the_unmutated_inputs_run(server, workdir):
     """The probe's bases run: a mutation that is refused is refused for what it changed."""
-    for name in TOPOLOGIES:
-        path = workdir / f"{name}.yaml"
-        path.write_text(yaml_text(base_topology(name, workdir)), encoding="utf-8")
-        check(server.run(["run", path, "--grid", "bat.soc=51"], workdir), refused=False)
-        assert server.answers[-1]["rc"] == 0, server.answers[-1]
+    topologies, plan = run_the_bases(server, workdir)
+    for answer in topologies:
+        check(answer, refused=False)
+        assert answer["rc"] == 0, answer
+    assert plan["rc"] == 0, plan
     write_cycle(workdir / "cycle.csv", CYCLE_ROWS)
     assert server.run(["run", "series", "--cycle", workdir / "cycle.csv", "--grid", "bat.soc=51"], workdir)["rc"] == 0
-    path = workdir / "plan.yaml"
-    path.write_text(yaml_text(base_plan(workdir)), encoding="utf-8")
-    answer = server.run(["screen", path, "--db", workdir / "base.db", "--workers", "1"], workdir)
-    assert answer["rc"] == 0, answer
 
 
 # -- cycles ----------------------------------------------------------------------------------
